@@ -1,0 +1,10 @@
+// Physical constants used by the sintering law (CODATA 2018 exact values).
+#pragma once
+
+namespace sinter {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kBoltzmann = 1.380649e-23;   // J/K
+constexpr double kGasConstant = 8.314462618;  // J/(mol K) = N_A k_B
+
+}  // namespace sinter

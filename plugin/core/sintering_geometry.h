@@ -1,0 +1,38 @@
+// Geometry of one sintering contact (MODEL.md section 1).
+// A wall is a sphere of infinite radius: effectiveRadius(r, kWallRadius) == r.
+#pragma once
+
+#include <algorithm>
+#include <limits>
+
+namespace sinter {
+
+constexpr double kWallRadius = std::numeric_limits<double>::infinity();
+
+// R* = r_i r_j / (r_i + r_j); r/2 for equal spheres, r_i against a wall.
+inline double effectiveRadius(double ri, double rj) {
+  if (rj == kWallRadius) return ri;
+  if (ri == kWallRadius) return rj;
+  return ri * rj / (ri + rj);
+}
+
+// Square of the neck radius for overlap xi: a^2 = 4 R* xi (twice the sharp
+// lens value: the extra stands for matter deposited at the neck).
+inline double geometricNeckRadiusSq(double effRadius, double overlap) {
+  return 4.0 * effRadius * overlap;
+}
+
+// With neck memory the neck never shrinks while the contact lives:
+// a^2 = max(a_max^2, 4 R* xi). Without it the neck follows the overlap.
+inline double neckRadiusSq(double effRadius, double overlap,
+                           double storedMaxNeckRadiusSq, bool neckMemory) {
+  const double current = geometricNeckRadiusSq(effRadius, overlap);
+  return neckMemory ? std::max(current, storedMaxNeckRadiusSq) : current;
+}
+
+// End of sintering: xi_max = c_max * 2 R*. c_max == 0 means "never stops".
+inline double capOverlap(double maxOverlapFactor, double effRadius) {
+  return maxOverlapFactor * 2.0 * effRadius;
+}
+
+}  // namespace sinter

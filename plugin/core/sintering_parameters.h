@@ -1,0 +1,80 @@
+// The parameters of the sintering law: declared, bounded and documented in
+// this one place. The LIGGGHTS adapter reads each from a
+// `fix property/global NAME peratomtypepair N ...` (scalar for the
+// temperature) and checks it with violation(); the README's parameter table
+// is written from this list.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace sinter {
+
+struct ParameterSpec {
+  const char* name;     // property name in the input script
+  const char* symbol;   // symbol in MODEL.md
+  const char* unit;
+  double lower;         // admissible range, see lowerInclusive
+  bool lowerInclusive;
+  double upper;         // exclusive; infinity for none
+  const char* meaning;
+};
+
+namespace param {
+constexpr double kNone = HUGE_VAL;
+constexpr ParameterSpec surfaceEnergy{
+    "surfaceEnergy", "gamma", "J/m^2", 0.0, true, kNone,
+    "surface energy; sets the driving force F_s = (9/4) pi R* gamma"};
+constexpr ParameterSpec boundaryDiffusivity{
+    "boundaryDiffusivity", "delta_b D_0b", "m^3/s", 0.0, false, kNone,
+    "grain-boundary width times diffusion pre-factor (Arrhenius route)"};
+constexpr ParameterSpec activationEnergy{
+    "activationEnergy", "Q_b", "J/mol", 0.0, true, kNone,
+    "activation energy of grain-boundary diffusion (Arrhenius route)"};
+constexpr ParameterSpec atomicVolume{
+    "atomicVolume", "Omega", "m^3", 0.0, false, kNone,
+    "atomic volume of the diffusing species (Arrhenius route)"};
+constexpr ParameterSpec diffusionParameter{
+    "diffusionParameter", "Delta", "m^5/(N s)", 0.0, false, kNone,
+    "diffusion parameter given directly (pair style keyword directDiffusion on)"};
+constexpr ParameterSpec tangentialViscosity{
+    "tangentialViscosity", "eta", "-", 0.0, true, kNone,
+    "ratio of the tangential to the normal grain-boundary viscosity"};
+constexpr ParameterSpec maxOverlapFactor{
+    "maxOverlapFactor", "c_max", "-", 0.0, true, 1.0,
+    "end of sintering at xi_max = c_max 2 R*; 0 = sintering never stops"};
+constexpr ParameterSpec sinteringTemperature{
+    "sinteringTemperature", "T", "K", 0.0, false, kNone,
+    "temperature (scalar property, or an equal-style variable of that name)"};
+}  // namespace param
+
+// Per-pair parameters of the Arrhenius route and of the direct route.
+constexpr std::array<const ParameterSpec*, 6> kArrheniusPairParameters = {
+    &param::surfaceEnergy,       &param::boundaryDiffusivity,
+    &param::activationEnergy,    &param::atomicVolume,
+    &param::tangentialViscosity, &param::maxOverlapFactor};
+constexpr std::array<const ParameterSpec*, 4> kDirectPairParameters = {
+    &param::surfaceEnergy, &param::diffusionParameter,
+    &param::tangentialViscosity, &param::maxOverlapFactor};
+
+inline std::string formatBound(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+// Empty if `value` is admissible, else the reason ("must be > 0", ...).
+inline std::string violation(const ParameterSpec& spec, double value) {
+  if (!std::isfinite(value)) return "must be a finite number";
+  const bool lowOk = spec.lowerInclusive ? value >= spec.lower : value > spec.lower;
+  if (!lowOk)
+    return std::string("must be ") + (spec.lowerInclusive ? ">= " : "> ") +
+           formatBound(spec.lower);
+  if (spec.upper != param::kNone && !(value < spec.upper))
+    return "must be < " + formatBound(spec.upper);
+  return std::string();
+}
+
+}  // namespace sinter

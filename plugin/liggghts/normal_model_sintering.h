@@ -1,0 +1,104 @@
+/* Normal sintering model for LIGGGHTS 3.8: `pair_style gran model sintering`.
+   The law itself is in sintering_law.h (pure C++); this adapter only maps
+   LIGGGHTS' contact data onto it and the result back. Dual use: the
+   NORMAL_MODEL line below is what LIGGGHTS' `Make.sh models` picks up when the
+   file is copied into a source tree; the plugin's CMake generates the same
+   style headers from the installed ones. */
+#ifdef NORMAL_MODEL
+NORMAL_MODEL(SINTERING,sintering,40)
+#else
+#ifndef NORMAL_MODEL_SINTERING_H_
+#define NORMAL_MODEL_SINTERING_H_
+
+#include "contact_models.h"
+#include "normal_model_base.h"
+#include "neighbor.h"
+
+#include "sintering_law.h"
+#include "sintering_property_table.h"
+
+namespace LIGGGHTS {
+namespace ContactModels {
+
+template<>
+class NormalModel<SINTERING> : public NormalModelBase {
+ public:
+  static const int MASK = CM_REGISTER_SETTINGS | CM_CONNECT_TO_PROPERTIES |
+                          CM_SURFACES_INTERSECT | CM_SURFACES_CLOSE | CM_BEGIN_PASS;
+
+  // History is registered here, not in postSettings: after read_restart
+  // LIGGGHTS rebuilds the model from its hash without calling the settings.
+  NormalModel(LAMMPS* lmp, IContactHistorySetup* hsetup, ContactModelBase* cmb)
+      : NormalModelBase(lmp, hsetup, cmb),
+        table_(lmp, cmb->is_wall()),
+        neckOffset_(hsetup->add_history_value("sinteringNeckRadiusSq", "0")) {
+    cmb->add_history_offset("sinteringNeckRadiusSq", neckOffset_);
+  }
+
+  void registerSettings(Settings& settings) {
+    settings.registerOnOff("neckMemory", options_.neckMemory, true);
+    settings.registerOnOff("directDiffusion", directDiffusion_, false);
+  }
+  void postSettings(IContactHistorySetup*, ContactModelBase*) {}
+
+  void connectToProperties(PropertyRegistry&) {
+    table_.connect(directDiffusion_);
+    // surfacesClose() is only called inside this distance; it is where a
+    // neck that was pulled apart is forgotten.
+    neighbor->register_contact_dist_factor(1.01);
+  }
+
+  double stressStrainExponent() { return 1.0; }
+
+  void beginPass(SurfacesIntersectData&, ForceData&, ForceData&) { table_.refreshForStep(); }
+  void endPass(SurfacesIntersectData&, ForceData&, ForceData&) {}
+
+  void surfacesIntersect(SurfacesIntersectData& sidata, ForceData& i_forces, ForceData& j_forces) {
+    if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_NORMAL_MODEL;
+    table_.refreshForStep();  // walls have no beginPass
+
+    const sinter::PairLaw& law = table_.law(sidata.itype, sidata.jtype);
+    const double rStar = sinter::effectiveRadius(
+        sidata.radi, sidata.is_wall ? sinter::kWallRadius : sidata.radj);
+    double& storedNeck = sidata.contact_history[neckOffset_];
+
+    // LIGGGHTS: en points from j to i and vn < 0 while approaching; the core
+    // uses n = -en, so the approach velocity is -vn.
+    const sinter::NormalContact c =
+        sinter::evaluateNormal(law, rStar, sidata.deltan, -sidata.vn, storedNeck, options_);
+    if (sidata.computeflag && sidata.shearupdate) storedNeck = c.storedNeckRadiusSq;
+
+    // Core: > 0 attracts i towards j. LIGGGHTS: Fn > 0 pushes i along en.
+    const double Fn = -c.forceAlongN;
+    sidata.Fn = Fn;
+    sidata.kn = 0.0;
+    sidata.kt = 0.0;
+    sidata.gamman = c.normalViscosity;
+    sidata.gammat = c.tangentialViscosity;  // read by TangentialModel<TANGENTIAL_SINTERING>
+
+    const double scale = sidata.is_wall ? sidata.area_ratio : 1.0;
+    for (int k = 0; k < 3; ++k) {
+      const double f = Fn * sidata.en[k];
+      i_forces.delta_F[k] += scale * f;
+      if (!sidata.is_wall) j_forces.delta_F[k] -= f;
+    }
+  }
+
+  // Near but not touching: the neck is broken, forget it. Not setting the
+  // contact flag lets LIGGGHTS drop the history at the next rebuild.
+  void surfacesClose(SurfacesCloseData& scdata, ForceData&, ForceData&) {
+    if (scdata.contact_history) scdata.contact_history[neckOffset_] = 0.0;
+  }
+
+ private:
+  Sintering::SinteringPropertyTable table_;
+  int neckOffset_;
+  sinter::LawOptions options_;
+  bool directDiffusion_ = false;
+};
+
+}  // namespace ContactModels
+}  // namespace LIGGGHTS
+
+#endif  // NORMAL_MODEL_SINTERING_H_
+#endif

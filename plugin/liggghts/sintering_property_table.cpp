@@ -1,0 +1,220 @@
+#include "sintering_property_table.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+
+#include "atom.h"
+#include "error.h"
+#include "fix_property_global.h"
+#include "input.h"
+#include "modify.h"
+#include "update.h"
+#include "variable.h"
+
+#include "sintering_diffusion.h"
+
+using namespace LAMMPS_NS;
+
+namespace LIGGGHTS {
+namespace Sintering {
+
+namespace {
+const char* const kTemperatureName = sinter::param::sinteringTemperature.name;
+
+// Effective modulus of two elastic bodies in contact (Hertz):
+// 1/E* = (1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j.
+double effectiveModulus(double Ei, double nui, double Ej, double nuj) {
+  return 1.0 / ((1.0 - nui * nui) / Ei + (1.0 - nuj * nuj) / Ej);
+}
+}  // namespace
+
+SinteringPropertyTable::SinteringPropertyTable(LAMMPS* lmp, bool isWall)
+    : Pointers(lmp),
+      caller_(isWall ? "fix wall/gran model sintering" : "pair gran model sintering") {}
+
+void SinteringPropertyTable::fail(const std::string& message) {
+  error->all(FLERR, (std::string(caller_) + ": " + message).c_str());
+  std::abort();  // not reached: Error::all ends the run with exit code 1
+}
+
+std::string SinteringPropertyTable::pairLabel(int i, int j) const {
+  std::ostringstream s;
+  s << "atom types " << i << "-" << j;
+  return s.str();
+}
+
+std::vector<double> SinteringPropertyTable::readPairMatrix(const sinter::ParameterSpec& spec) {
+  char* name = const_cast<char*>(spec.name);
+  Fix* found = modify->find_fix_property(name, "property/global", "peratomtypepair",
+                                         0, 0, caller_, false);
+  if (!found) {
+    std::ostringstream s;
+    const bool otherStyle =
+        modify->find_fix_property(name, "property/global", "scalar", 0, 0, caller_, false) ||
+        modify->find_fix_property(name, "property/global", "vector", 0, 0, caller_, false);
+    s << "property " << spec.name << " [" << spec.unit << "] ("  << spec.meaning << ") "
+      << (otherStyle ? "is defined, but not per atom-type pair" : "is missing")
+      << "; define it as 'fix ID all property/global " << spec.name << " peratomtypepair "
+      << ntypes_ << " v11 v12 ...' with " << ntypes_ * ntypes_ << " values for "
+      << ntypes_ << " atom types";
+    fail(s.str());
+  }
+  if (found->size_array_rows != ntypes_ || found->size_array_cols != ntypes_) {
+    std::ostringstream s;
+    s << "property " << spec.name << " holds a " << found->size_array_rows << "x"
+      << found->size_array_cols << " matrix (" << found->size_array_rows * found->size_array_cols
+      << " values); " << ntypes_ << " atom types need " << ntypes_ << "x" << ntypes_
+      << " (" << ntypes_ * ntypes_ << " values)";
+    fail(s.str());
+  }
+  FixPropertyGlobal* property = static_cast<FixPropertyGlobal*>(found);
+  std::vector<double> m((ntypes_ + 1) * (ntypes_ + 1), 0.0);
+  for (int i = 1; i <= ntypes_; ++i) {
+    for (int j = 1; j <= ntypes_; ++j) {
+      const double value = property->compute_array(i - 1, j - 1);
+      const std::string why = sinter::violation(spec, value);
+      if (!why.empty()) {
+        std::ostringstream s;
+        s << "property " << spec.name << " for " << pairLabel(i, j) << " is " << value
+          << " " << spec.unit << ": " << spec.symbol << " " << why;
+        fail(s.str());
+      }
+      const double mirrored = property->compute_array(j - 1, i - 1);
+      if (value != mirrored) {
+        std::ostringstream s;
+        s << "property " << spec.name << " is not symmetric: " << value << " for "
+          << pairLabel(i, j) << " but " << mirrored << " for " << pairLabel(j, i);
+        fail(s.str());
+      }
+      m[i * stride_ + j] = value;
+    }
+  }
+  return m;
+}
+
+std::vector<double> SinteringPropertyTable::readPerTypeVector(const char* name, const char* unit) {
+  Fix* found = modify->find_fix_property(const_cast<char*>(name), "property/global",
+                                         "peratomtype", 0, 0, caller_, false);
+  if (!found || found->size_vector != ntypes_) {
+    std::ostringstream s;
+    s << "property " << name << " [" << unit << "] is "
+      << (found ? "of the wrong length" : "missing")
+      << "; it is needed for the elastic neck beyond maxOverlapFactor > 0: define 'fix ID all "
+         "property/global " << name << " peratomtype v1 ... v" << ntypes_ << "'";
+    fail(s.str());
+  }
+  std::vector<double> v(ntypes_ + 1, 0.0);
+  for (int i = 1; i <= ntypes_; ++i) v[i] = found->compute_vector(i - 1);
+  return v;
+}
+
+double SinteringPropertyTable::readTemperature() {
+  char* name = const_cast<char*>(kTemperatureName);
+  const int ivar = input->variable->find(name);
+  Fix* scalar = modify->find_fix_property(name, "property/global", "scalar", 0, 0, caller_, false);
+  if (ivar >= 0 && scalar)
+    fail(std::string("the temperature is given twice, as variable ") + kTemperatureName +
+         " and as fix property/global " + kTemperatureName + "; keep one");
+  temperatureVariable_ = -1;
+  if (ivar >= 0) {
+    if (!input->variable->equalstyle(ivar))
+      fail(std::string("variable ") + kTemperatureName + " must be equal-style");
+    temperatureVariable_ = ivar;
+    return input->variable->compute_equal(ivar);
+  }
+  if (!scalar)
+    fail(std::string("the temperature is missing: define 'fix ID all property/global ") +
+         kTemperatureName + " scalar T' [K] or 'variable " + kTemperatureName + " equal ...'");
+  return scalar->compute_scalar();
+}
+
+void SinteringPropertyTable::connect(bool directDiffusion) {
+  directDiffusion_ = directDiffusion;
+  ntypes_ = atom->ntypes;
+  stride_ = ntypes_ + 1;
+  laws_.assign(stride_ * stride_, sinter::PairLaw());
+  temperature_ = std::numeric_limits<double>::quiet_NaN();  // forces the first resolve
+
+  const std::vector<double> gamma = readPairMatrix(sinter::param::surfaceEnergy);
+  const std::vector<double> eta = readPairMatrix(sinter::param::tangentialViscosity);
+  const std::vector<double> cmax = readPairMatrix(sinter::param::maxOverlapFactor);
+  std::vector<double> delta;
+  if (directDiffusion_) {
+    delta = readPairMatrix(sinter::param::diffusionParameter);
+  } else {
+    boundaryDiffusivity_ = readPairMatrix(sinter::param::boundaryDiffusivity);
+    activationEnergy_ = readPairMatrix(sinter::param::activationEnergy);
+    atomicVolume_ = readPairMatrix(sinter::param::atomicVolume);
+  }
+
+  bool anyCap = false;
+  for (double c : cmax) anyCap = anyCap || c > 0.0;
+  std::vector<double> E, nu;
+  if (anyCap) {
+    E = readPerTypeVector("youngsModulus", "Pa");
+    nu = readPerTypeVector("poissonsRatio", "-");
+  }
+
+  for (int i = 1; i <= ntypes_; ++i) {
+    for (int j = 1; j <= ntypes_; ++j) {
+      sinter::PairLaw& law = laws_[i * stride_ + j];
+      law.surfaceEnergy = gamma[i * stride_ + j];
+      law.tangentialViscosity = eta[i * stride_ + j];
+      law.maxOverlapFactor = cmax[i * stride_ + j];
+      if (directDiffusion_) law.diffusionParameter = delta[i * stride_ + j];
+      if (law.maxOverlapFactor > 0.0) {
+        if (!(E[i] > 0.0) || !(E[j] > 0.0) || !(nu[i] > -1.0 && nu[i] < 0.5) ||
+            !(nu[j] > -1.0 && nu[j] < 0.5)) {
+          std::ostringstream s;
+          s << "youngsModulus must be > 0 and poissonsRatio in (-1, 0.5) for "
+            << pairLabel(i, j) << ", whose maxOverlapFactor is > 0";
+          fail(s.str());
+        }
+        law.effectiveModulus = effectiveModulus(E[i], nu[i], E[j], nu[j]);
+      }
+    }
+  }
+
+  if (directDiffusion_) {
+    temperatureVariable_ = -1;
+    refreshedAtStep_ = update->ntimestep;
+    return;  // no temperature needed: Delta is given
+  }
+  refresh();
+}
+
+void SinteringPropertyTable::refresh() {
+  refreshedAtStep_ = update->ntimestep;
+  if (directDiffusion_) return;
+  const double T = temperatureVariable_ >= 0 ? input->variable->compute_equal(temperatureVariable_)
+                                             : readTemperature();
+  const std::string why = sinter::violation(sinter::param::sinteringTemperature, T);
+  if (!why.empty()) {
+    std::ostringstream s;
+    s << kTemperatureName << " is " << T << " K at step " << update->ntimestep << ": T " << why;
+    fail(s.str());
+  }
+  if (T == temperature_) return;  // Delta already resolved for this temperature
+  temperature_ = T;
+  for (int i = 1; i <= ntypes_; ++i) {
+    for (int j = 1; j <= ntypes_; ++j) {
+      const int k = i * stride_ + j;
+      const sinter::ArrheniusData data{boundaryDiffusivity_[k], activationEnergy_[k],
+                                       atomicVolume_[k]};
+      const double Delta = sinter::diffusionParameter(data, T);
+      if (!(Delta > 0.0) || !std::isfinite(Delta)) {
+        std::ostringstream s;
+        s << "the diffusion parameter for " << pairLabel(i, j) << " at T = " << T
+          << " K is " << Delta << " m^5/(N s) (exp(-Q/RT) under- or overflows); check "
+          << "activationEnergy and " << kTemperatureName;
+        fail(s.str());
+      }
+      laws_[k].diffusionParameter = Delta;
+    }
+  }
+}
+
+}  // namespace Sintering
+}  // namespace LIGGGHTS

@@ -1,0 +1,64 @@
+// The per-type-pair sintering law as LIGGGHTS sees it: reads every parameter
+// of plugin/core/parameters.h from `fix property/global`, checks it and names
+// the property and the atom types in any error, and keeps one resolved
+// sinter::PairLaw per type pair, re-resolved when the temperature changes.
+//
+// The temperature comes from an equal-style variable named
+// `sinteringTemperature` if one exists (heating ramps; it is re-evaluated
+// every step, so it may depend on time and step but must not need a compute
+// that is collective over the ranks), else from
+// `fix property/global sinteringTemperature scalar T`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pointers.h"
+#include "lmptype.h"
+#include "update.h"
+
+#include "sintering_parameters.h"
+#include "sintering_law.h"
+
+namespace LIGGGHTS {
+namespace Sintering {
+
+class SinteringPropertyTable : protected LAMMPS_NS::Pointers {
+ public:
+  SinteringPropertyTable(LAMMPS_NS::LAMMPS* lmp, bool isWall);
+
+  // Reads and checks all properties. Called at every init (each `run`).
+  void connect(bool directDiffusion);
+
+  // Re-resolves Delta if the temperature can have changed since the last
+  // call; cheap when it has not (one integer compare).
+  inline void refreshForStep() {
+    if (update->ntimestep != refreshedAtStep_) refresh();
+  }
+
+  const sinter::PairLaw& law(int itype, int jtype) const {
+    return laws_[itype * stride_ + jtype];
+  }
+  double temperature() const { return temperature_; }
+
+ private:
+  std::vector<double> readPairMatrix(const sinter::ParameterSpec& spec);
+  std::vector<double> readPerTypeVector(const char* name, const char* unit);
+  double readTemperature();
+  void refresh();
+  std::string pairLabel(int i, int j) const;
+  [[noreturn]] void fail(const std::string& message);
+
+  const char* caller_;
+  bool directDiffusion_ = false;
+  int ntypes_ = 0;
+  int stride_ = 0;
+  int temperatureVariable_ = -1;  // index of the variable, -1 if scalar
+  double temperature_ = 0.0;
+  LAMMPS_NS::bigint refreshedAtStep_ = -1;
+  std::vector<double> boundaryDiffusivity_, activationEnergy_, atomicVolume_;
+  std::vector<sinter::PairLaw> laws_;
+};
+
+}  // namespace Sintering
+}  // namespace LIGGGHTS
