@@ -43,3 +43,10 @@ target_link_options(liggghts_sinter PRIVATE -Wl,--no-undefined)
 add_executable(liggghts-sinter launcher/liggghts_sinter_main.cpp)
 target_link_libraries(liggghts-sinter PRIVATE LIGGGHTS::LIGGGHTS MPI::MPI_CXX ${CMAKE_DL_LIBS})
 add_dependencies(liggghts-sinter liggghts_sinter)
+
+# Further plugin components (each in its own folder) add their sources here.
+foreach(component implicit)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt")
+    add_subdirectory(${component})
+  endif()
+endforeach()
