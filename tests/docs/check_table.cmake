@@ -1,0 +1,11 @@
+execute_process(COMMAND ${PRINTER} OUTPUT_VARIABLE table RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "print_parameter_table failed")
+endif()
+file(READ ${README} readme)
+string(FIND "${readme}" "${table}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "README.md does not contain the parameter table declared in "
+                      "plugin/core/sintering_parameters.h; replace it with:\n${table}")
+endif()
+message(STATUS "README parameter table matches the declared parameters")
