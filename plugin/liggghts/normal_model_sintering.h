@@ -56,6 +56,7 @@ class NormalModel<SINTERING> : public NormalModelBase {
   void surfacesIntersect(SurfacesIntersectData& sidata, ForceData& i_forces, ForceData& j_forces) {
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_NORMAL_MODEL;
     table_.refreshForStep();  // walls have no beginPass
+    if (sidata.is_wall) table_.checkWallType(sidata.jtype);
 
     const sinter::PairLaw& law = table_.law(sidata.itype, sidata.jtype);
     const double rStar = sinter::effectiveRadius(

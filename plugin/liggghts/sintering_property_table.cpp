@@ -110,6 +110,14 @@ std::vector<double> SinteringPropertyTable::readPerTypeVector(const char* name, 
   return v;
 }
 
+void SinteringPropertyTable::checkWallType(int wallType) {
+  if (wallType >= 1 && wallType <= ntypes_) return;
+  std::ostringstream s;
+  s << "the wall's atom type is " << wallType << ", but the sintering properties are defined for"
+    << " atom types 1.." << ntypes_ << "; give the wall (or its mesh) one of these types";
+  error->one(FLERR, (std::string(caller_) + ": " + s.str()).c_str());
+}
+
 double SinteringPropertyTable::readTemperature() {
   char* name = const_cast<char*>(kTemperatureName);
   const int ivar = input->variable->find(name);

@@ -39,6 +39,9 @@ class SinteringPropertyTable : protected LAMMPS_NS::Pointers {
   const sinter::PairLaw& law(int itype, int jtype) const {
     return laws_[itype * stride_ + jtype];
   }
+  // A wall's type comes from its mesh or fix line, not from the atoms:
+  // check it before the first lookup (an error naming the wall type).
+  void checkWallType(int wallType);
   double temperature() const { return temperature_; }
 
  private:
