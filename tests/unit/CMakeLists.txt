@@ -1,1 +1,13 @@
-# placeholder until the unit tests land
+# Unit tests of the pure C++ law core (plugin/core). They need neither
+# LIGGGHTS nor MPI: only the INTERFACE target sinter_core (headers + Eigen)
+# and GoogleTest. Each test_*.cpp file covers one concept of MODEL.md.
+include(GoogleTest)
+
+add_executable(sinter_unit_tests
+  test_geometry.cpp)
+target_link_libraries(sinter_unit_tests PRIVATE sinter_core GTest::gtest_main)
+target_compile_options(sinter_unit_tests PRIVATE -Wall -Wextra -Wpedantic)
+
+gtest_discover_tests(sinter_unit_tests
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS "quick;unit")
