@@ -7,7 +7,8 @@ add_executable(sinter_unit_tests
   test_geometry.cpp
   test_diffusion.cpp
   test_normal_law.cpp
-  test_pair_forces.cpp)
+  test_pair_forces.cpp
+  test_parameters.cpp)
 target_link_libraries(sinter_unit_tests PRIVATE sinter_core GTest::gtest_main)
 target_compile_options(sinter_unit_tests PRIVATE -Wall -Wextra -Wpedantic)
 
