@@ -1,0 +1,34 @@
+# Integration tests: real LIGGGHTS runs with the sintering plugin, checked in
+# Python (Debian's /usr/bin/python3 with numpy/scipy). See README.md here.
+# Labels: "quick" (seconds each), "long" (up to about a minute).
+
+set(SINTER_INTEGRATION_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+set(SINTER_INTEGRATION_WORK "${CMAKE_CURRENT_BINARY_DIR}/work")
+
+# sinter_integration_test(NAME name SCRIPT file.py [ARGS ...] LABEL quick|long
+#                         [PROCESSORS n] [TIMEOUT s])
+function(sinter_integration_test)
+  cmake_parse_arguments(T "" "NAME;SCRIPT;LABEL;PROCESSORS;TIMEOUT" "ARGS" ${ARGN})
+  if(NOT T_PROCESSORS)
+    set(T_PROCESSORS 1)
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  add_test(NAME integration.${T_NAME}
+           COMMAND "${SINTER_PYTHON}" "${SINTER_INTEGRATION_DIR}/${T_SCRIPT}" ${T_ARGS}
+           WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(integration.${T_NAME} PROPERTIES
+    LABELS "integration;${T_LABEL}"
+    PROCESSORS ${T_PROCESSORS}
+    TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "SINTER_LAUNCHER=${SINTER_LAUNCHER};SINTER_PLUGIN=${SINTER_PLUGIN};SINTER_WORKDIR=${SINTER_INTEGRATION_WORK};PYTHONDONTWRITEBYTECODE=1")
+endfunction()
+
+# 1. two bodies against the closed form of MODEL.md 6
+foreach(case ni_ni ni_al wall_plane wall_mesh ramp)
+  sinter_integration_test(NAME two_body.${case} SCRIPT test_two_body.py ARGS ${case}
+                          LABEL quick TIMEOUT 120)
+endforeach()
+sinter_integration_test(NAME two_body.ni_ni_long SCRIPT test_two_body.py ARGS ni_ni_long
+                        LABEL long TIMEOUT 300)

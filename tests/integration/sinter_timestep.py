@@ -1,0 +1,171 @@
+"""Mass scaling S and time step dt for a two-body sintering run.
+
+The closed form of MODEL.md 6 assumes no inertia. LIGGGHTS integrates
+Newton's law, so a run reproduces it only if inertia is negligible. For the
+approach h of two bodies (or one body and a wall), with the reduced mass
+m_eff = m_i m_j/(m_i + m_j) (m_eff = m against a wall) scaled by S,
+
+    S m_eff h'' = F_s - eta_n(h) h',
+    F_s = (9/4) pi R* gamma,      eta_n(h) = pi a^4/(8 Delta) = 2 pi R*^2 h^2 / Delta
+
+(a^2 = 4 R* h; with neck memory and growing h the neck is the current one).
+
+Quasi-static solution: h' = v(h) = F_s/eta_n = C/h^2, C = 9 gamma Delta/(8 R*).
+Two time scales:
+
+    viscous relaxation   tau(h) = S m_eff / eta_n(h) = S m_eff Delta / (2 pi R*^2 h^2)
+    neck growth          t_g(h) = h / h'            = h^3 / C
+
+Their ratio is the dimensionless inertial number
+
+    N_I = tau / t_g = S m_eff Delta C / (2 pi R*^2 h^5)
+
+It is largest at the start (h = h0) and falls as h^-5. Linearising about the
+quasi-static motion, the body starting from rest lags by v(h0) tau(h0), i.e. a
+relative error in h of N_I(h0), after which the slaved lag -tau v' (which
+pushes h ahead, because v decreases) gives back about half of it. So the
+largest relative error in h(t) is about N_I(h0); predicted_error() gives the
+exact value by integrating the inertial equation above.
+
+Explicit stability. LIGGGHTS' velocity Verlet evaluates the pair force with
+the half-step velocity, which for the relative motion is forward Euler on
+u = h': u <- u + dt (F_s - eta_n u)/(S m_eff). It is stable for
+dt < 2 S m_eff/eta_n = 2 tau; as eta_n grows like a^4 ~ h^2, the limit is
+smallest at the END of the run. Its fixed point is exactly F_s/eta_n and its
+lag equals the continuous one, so the time step adds only O(dt/t_g) errors.
+
+Rule used here:  S = N_I_target / max_t N_I(S=1),
+                 dt = safety * 2 * min_t tau(t)    (safety 0.5: dt = tau_end, the
+                                                    deadbeat step of the scheme).
+
+The temperature (hence Delta) may depend on time: then everything is
+evaluated along the quasi-static reference h(t) of h^2 h' = C(t).
+
+Run as a script it prints the choice for the default Ni-Ni case and checks
+the prediction against a direct simulation of the discrete scheme.
+"""
+
+import math
+
+import numpy as np
+from scipy.integrate import cumulative_trapezoid, solve_ivp
+
+
+def _reference(t_end, h0, gamma, r_star, delta_fn, n=20001):
+    """Quasi-static h(t) on a grid (h^3 = h0^3 + 27 gamma/(8R*) int Delta dt)."""
+    t = np.linspace(0.0, t_end, n)
+    delta = np.broadcast_to(np.asarray(delta_fn(t), dtype=float), t.shape)
+    integral = cumulative_trapezoid(delta, t, initial=0.0)
+    h = np.cbrt(h0 ** 3 + 27.0 * gamma * integral / (8.0 * r_star))
+    return t, h, delta
+
+
+def scales(m_eff, r_star, gamma, delta, h, S=1.0):
+    """(v, t_g, tau, N_I) at approach h for diffusion parameter delta."""
+    C = 9.0 * gamma * delta / (8.0 * r_star)
+    v = C / h ** 2
+    t_g = h / v
+    tau = S * m_eff * delta / (2.0 * math.pi * r_star ** 2 * h ** 2)
+    return v, t_g, tau, tau / t_g
+
+
+def choose(m_eff, r_star, gamma, delta_fn, h0, t_end, inertial_number=1e-4, safety=0.5):
+    """Pick the mass scaling S and the time step dt.
+
+    delta_fn(t) -> Delta (vectorised; a constant is fine via lambda t: D).
+    Returns a dict with S, dt, n_steps, N_I (max, at S), tau0, tau_end and the
+    reference h at the end.
+    """
+    t, h, delta = _reference(t_end, h0, gamma, r_star, delta_fn)
+    _, t_g, tau1, n_i1 = scales(m_eff, r_star, gamma, delta, h)
+    S = inertial_number / n_i1.max()
+    tau = S * tau1
+    dt = safety * 2.0 * tau.min()
+    return {
+        "S": S, "dt": dt, "n_steps": int(math.ceil(t_end / dt)), "N_I": inertial_number,
+        "tau0": tau[0], "tau_end": tau[-1], "tg0": t_g[0], "h_end": h[-1],
+        "t_end": t_end, "dt_over_2tau_min": dt / (2.0 * tau.min()),
+    }
+
+
+def predicted_error(m_eff, r_star, gamma, delta_fn, h0, t_end, S, n_out=4000):
+    """Max relative |h - h_qs|/h_qs of the inertial equation started from rest.
+
+    Integrates S m_eff h'' = F_s - eta_n(h) h' (stiff, Radau) and compares with
+    the quasi-static reference. Also returns (t, h) of the inertial solution.
+    """
+    F_s = 2.25 * math.pi * r_star * gamma
+
+    def rhs(t, y):
+        h, u = y
+        eta = 2.0 * math.pi * r_star ** 2 * h ** 2 / float(delta_fn(t))
+        return [u, (F_s - eta * u) / (S * m_eff)]
+
+    tau0 = scales(m_eff, r_star, gamma, float(delta_fn(0.0)), h0, S)[2]
+    t_eval = np.concatenate([[0.0], np.geomspace(1e-2 * tau0, t_end, n_out)])
+    sol = solve_ivp(rhs, (0.0, t_end), [h0, 0.0], method="Radau", t_eval=t_eval,
+                    rtol=1e-11, atol=[1e-9 * h0, 1e-20], first_step=tau0 * 1e-3)
+    if not sol.success:
+        raise RuntimeError("inertial ODE failed: " + sol.message)
+    tr, hr, _ = _reference(t_end, h0, gamma, r_star, delta_fn, n=200001)
+    href = np.interp(sol.t, tr, hr)
+    err = np.abs(sol.y[0] / href - 1.0)
+    return err.max(), sol.t, sol.y[0]
+
+
+def simulate_discrete(m_eff, r_star, gamma, delta_fn, h0, S, dt, n_steps, every=1000,
+                      setups=(), dense_until=0):
+    """The relative motion under LIGGGHTS' velocity Verlet (fix nve/sphere).
+
+    The pair force at step n is evaluated with the half-step velocity
+    u = v(n-1/2) and Delta(T(n dt)); at the steps in `setups` (where an input
+    starts a new `run`) LIGGGHTS re-evaluates it in its setup with the
+    full-step velocity v(n) = u + dt F/(2m). Returns (steps, h) at every
+    `every`-th step and at every step up to dense_until (pure Python).
+    """
+    F_s = 2.25 * math.pi * r_star * gamma
+    m = S * m_eff
+    c_eta = 2.0 * math.pi * r_star ** 2
+    inv_delta = 1.0 / np.broadcast_to(np.asarray(delta_fn(dt * np.arange(n_steps + 1)),
+                                                 dtype=float), (n_steps + 1,))
+    inv_delta = inv_delta.tolist()
+    setups = set(setups)
+    h, u = h0, 0.0
+    f = F_s  # setup of the first run: v = 0
+    half = 0.5 * dt / m
+    steps, hs = [0], [h0]
+    for n in range(1, n_steps + 1):
+        u += half * f              # initial_integrate: v(n-1/2) = v(n-1) + dt F/(2m)
+        h += dt * u                # x(n) = x(n-1) + dt v(n-1/2)
+        eta = c_eta * h * h * inv_delta[n]
+        f = F_s - eta * u          # pair force with the half-step velocity
+        u += half * f              # final_integrate: v(n)
+        if n in setups:
+            f = F_s - eta * u      # new run: setup force with v(n)
+        if n % every == 0 or n <= dense_until:
+            steps.append(n)
+            hs.append(h)
+    return np.array(steps), np.array(hs)
+
+
+def _demo():
+    import liggghts_run as lr
+    r, rho, gamma = 1e-6, 8900.0, 2.0
+    delta = lr.diffusion_parameter(3.5e-15, 115e3, 1.09e-29, 1500.0)
+    m_eff = lr.sphere_mass(r, rho) / 2.0
+    r_star = r / 2.0
+    h0 = 0.01 * r
+    t_end = (27.0 - 1.0) * h0 ** 3 * 8.0 * r_star / (27.0 * gamma * delta)  # h_end = 3 h0
+    c = choose(m_eff, r_star, gamma, lambda t: delta, h0, t_end)
+    print("Ni-Ni r=1um T=1500K Delta=%.3e: " % delta + ", ".join("%s=%.4g" % kv for kv in c.items()))
+    e, _, _ = predicted_error(m_eff, r_star, gamma, lambda t: delta, h0, t_end, c["S"])
+    print("predicted inertial error (ODE) %.3e for N_I %.1e" % (e, c["N_I"]))
+    n, hs = simulate_discrete(m_eff, r_star, gamma, lambda t: delta, h0, c["S"], c["dt"],
+                              c["n_steps"], every=100)
+    from liggghts_run import closed_form_h
+    ed = np.max(np.abs(hs / closed_form_h(n * c["dt"], h0, gamma, delta, r_star) - 1.0))
+    print("discrete scheme error %.3e (%d steps)" % (ed, c["n_steps"]))
+
+
+if __name__ == "__main__":
+    _demo()
