@@ -145,6 +145,22 @@ TEST(EvaluateNormal, FreeShrinkageVelocityBalancesTheDrivingForce) {
   EXPECT_REL_NEAR(fast.forceAlongN, -kFs, kRel);  // F_s - eta_n 2 v* = -F_s
 }
 
+TEST(EvaluateNormal, FreeShrinkageRateIsTheTwoParticleClosedForm) {
+  // MODEL.md section 6: F = 0 gives dh/dt = F_s / eta_n = 9 gamma Delta / (8 R* h^2)
+  // for a^2 = 4 R* h (new contact). h = 0.1 um: 9*2*1e-30 / (8*5e-6*1e-14) = 4.5e-11 m/s;
+  // h = 0.2 um: a quarter of it, 1.125e-11 m/s.
+  for (double h : {1e-7, 2e-7}) {
+    const double rate = 9.0 * 2.0 * 1e-30 / (8.0 * kRStar * h * h);
+    const NormalContact c =
+        evaluateNormal(referenceLaw(), kRStar, h, rate, 0.0, withMemory(true));
+    EXPECT_NEAR(c.forceAlongN, 0.0, 1e-12 * kFs) << "h = " << h;
+    const NormalContact atRest =
+        evaluateNormal(referenceLaw(), kRStar, h, 0.0, 0.0, withMemory(true));
+    EXPECT_REL_NEAR(atRest.forceAlongN / atRest.normalViscosity, rate, kRel) << "h = " << h;
+  }
+  EXPECT_REL_NEAR(9.0 * 2.0 * 1e-30 / (8.0 * kRStar * 4e-14), 1.125e-11, kRel);
+}
+
 TEST(EvaluateNormal, ZeroSurfaceEnergyLeavesOnlyTheDashpot) {
   PairLaw law = referenceLaw();
   law.surfaceEnergy = 0.0;
