@@ -12,6 +12,11 @@ add_executable(sinter_unit_tests
 target_link_libraries(sinter_unit_tests PRIVATE sinter_core GTest::gtest_main)
 target_compile_options(sinter_unit_tests PRIVATE -Wall -Wextra -Wpedantic)
 
+# Labels "quick" and "unit" on every discovered test. Not written as
+# LABELS "quick;unit": gtest_discover_tests flattens list-valued PROPERTIES
+# (CMake issue 17812; with 3.25 the tests then get only "quick" and
+# `ctest -L unit` finds none). ctest appends repeated LABELS, so each label
+# is given on its own.
 gtest_discover_tests(sinter_unit_tests
   DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS "quick;unit")
+  PROPERTIES LABELS quick LABELS unit)
