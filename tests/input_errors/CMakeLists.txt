@@ -1,0 +1,38 @@
+# Input-error suite: one ctest case per row of cases.py, all run by
+# run_case.py (bad input -> nonzero exit, an ERROR line naming the property
+# and atom types, no NaN, no crash). Rows that expose a plugin defect (bug=...)
+# are registered DISABLED with label known_bug; run them with
+#   python3 tests/input_errors/run_case.py --case NAME --launcher ... --plugin ...
+set(_dir "${CMAKE_CURRENT_SOURCE_DIR}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_dir}/cases.py")
+execute_process(
+  COMMAND "${SINTER_PYTHON}" "${_dir}/cases.py" --list
+  OUTPUT_VARIABLE _rows
+  RESULT_VARIABLE _rc)
+if(NOT _rc EQUAL 0)
+  message(FATAL_ERROR "tests/input_errors/cases.py --list failed (${_rc})")
+endif()
+string(REPLACE "\n" ";" _rows "${_rows}")
+foreach(_row IN LISTS _rows)
+  if(_row STREQUAL "")
+    continue()
+  endif()
+  string(REPLACE " " ";" _f "${_row}")
+  list(GET _f 0 _name)
+  list(GET _f 1 _via)
+  list(GET _f 2 _np)
+  list(GET _f 3 _bug)
+  set(_test "input_errors.${_name}")
+  if(NOT _via STREQUAL "launcher")
+    set(_test "${_test}.${_via}")
+  endif()
+  add_test(NAME "${_test}"
+    COMMAND "${SINTER_PYTHON}" "${_dir}/run_case.py" --case "${_name}" --via "${_via}"
+            --launcher "${SINTER_LAUNCHER}" --plugin "${SINTER_PLUGIN}" --timeout 60)
+  if(_bug)
+    set_tests_properties("${_test}" PROPERTIES DISABLED TRUE LABELS "known_bug")
+  else()
+    set_tests_properties("${_test}" PROPERTIES LABELS "quick")
+  endif()
+  set_tests_properties("${_test}" PROPERTIES TIMEOUT 120 PROCESSORS ${_np})
+endforeach()

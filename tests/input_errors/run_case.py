@@ -1,0 +1,152 @@
+#!/usr/bin/python3
+"""Runs one row of cases.py and checks its outcome.
+
+An error case passes when the run
+  1. exits with a nonzero status that is not a signal (a crash such as 139 or
+     134, or the timeout's SIGKILL, is a failure), and
+  2. prints an `ERROR` line that contains every expected fragment, and
+  3. has no NaN or inf in its thermo output.
+A control case (expect None) must exit 0 with clean thermo output.
+
+  run_case.py --case NAME [--via launcher|preload] [--np N]
+              --launcher build/bin/liggghts-sinter --plugin build/lib/libliggghts_sinter.so
+  run_case.py --case NAME --show   # also print the input and the whole output
+"""
+
+import argparse
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cases  # noqa: E402
+
+NUMBER = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
+NOT_FINITE = re.compile(r"^[-+]?(nan|inf|infinity)$", re.IGNORECASE)
+
+
+def thermo_rows(output):
+    """Rows of every thermo table: the lines after a 'Step ...' header that
+    start with an integer step, until the 'Loop time' line."""
+    rows, inside = [], False
+    for line in output.splitlines():
+        words = line.split()
+        if words[:1] == ["Step"]:
+            inside = True
+        elif line.startswith("Loop time") or line.startswith("ERROR"):
+            inside = False
+        elif inside and words and words[0].isdigit():
+            rows.append(words)
+    return rows
+
+
+def command(args, input_file, log_file):
+    liggghts_args = ["-in", input_file, "-log", log_file, "-echo", "screen"]
+    env = dict(os.environ)
+    env.pop("LIGGGHTS_PLUGINS", None)
+    env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    mpi = []
+    if args.np > 1:
+        mpi = [args.mpirun, "-np", str(args.np)]
+    if args.via == "launcher":
+        exe = [args.launcher]
+    else:
+        exe = [args.liggghts]
+        if mpi:
+            mpi += ["-x", "LD_PRELOAD=" + args.plugin]
+        else:
+            env["LD_PRELOAD"] = args.plugin
+    return ["timeout", "-s", "KILL", str(args.timeout)] + mpi + exe + liggghts_args, env
+
+
+def describe_status(code):
+    if code < 0:
+        return "killed by signal %d" % -code
+    if code > 128:
+        return "exit code %d (signal %d%s)" % (code, code - 128,
+                                               ", the timeout" if code == 137 else "")
+    return "exit code %d" % code
+
+
+def check(c, code, output):
+    problems = []
+    signal_like = code < 0 or code > 128
+    if signal_like:
+        problems.append("crashed or hung: " + describe_status(code))
+    if c.expect is None:
+        if code != 0:
+            problems.append("control case must run cleanly, got " + describe_status(code))
+    elif code == 0:
+        problems.append("input was accepted (exit code 0), expected an error")
+    errors = [l for l in output.splitlines() if l.startswith("ERROR")]
+    if c.expect is not None:
+        if not any(all(f in l for f in c.expect) for l in errors):
+            problems.append("no ERROR line contains all of %r; ERROR lines: %r"
+                            % (list(c.expect), errors))
+    elif errors:
+        problems.append("control case printed %r" % errors)
+    for row in thermo_rows(output):
+        if any(NOT_FINITE.match(w) for w in row):
+            problems.append("non-finite thermo output: " + " ".join(row))
+            break
+    for marker in ("Segmentation fault", "Aborted", "core dumped", "terminate called"):
+        if marker in output:
+            problems.append("output contains %r" % marker)
+    return problems, errors
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("--case", required=True, choices=list(cases.BY_NAME))
+    p.add_argument("--via", default="launcher", choices=["launcher", "preload"])
+    p.add_argument("--np", type=int, default=None, help="MPI ranks (default: the table's)")
+    p.add_argument("--launcher", default="build-errors/bin/liggghts-sinter")
+    p.add_argument("--plugin", default="build-errors/lib/libliggghts_sinter.so")
+    p.add_argument("--liggghts", default="/usr/bin/liggghts")
+    p.add_argument("--mpirun", default="mpirun")
+    p.add_argument("--timeout", type=int, default=60)
+    p.add_argument("--show", action="store_true")
+    args = p.parse_args()
+    args.launcher = os.path.abspath(args.launcher)
+    args.plugin = os.path.abspath(args.plugin)
+    c = cases.BY_NAME[args.case]
+    if args.np is None:
+        args.np = c.np
+
+    with tempfile.TemporaryDirectory(prefix="input_error_") as work:
+        input_file = os.path.join(work, "in." + c.name)
+        with open(input_file, "w") as f:
+            f.write(cases.build_input(c))
+        cmd, env = command(args, input_file, os.path.join(work, "log.liggghts"))
+        proc = subprocess.run(cmd, cwd=work, env=env, stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT)
+        # errors=replace: LIGGGHTS' Error::all sometimes prints a dangling
+        # 'special message' pointer (error_special.h), i.e. random bytes
+        output = proc.stdout.decode("utf-8", errors="replace")
+    problems, errors = check(c, proc.returncode, output)
+
+    print("case %s via %s np %d: %s" % (c.name, args.via, args.np, describe_status(proc.returncode)))
+    print("command: " + " ".join(cmd))
+    if c.bug:
+        print("KNOWN BUG: " + c.bug)
+    for l in errors:
+        print("message: " + l)
+    if args.show or problems:
+        print("----- input -----")
+        sys.stdout.write(cases.build_input(c))
+        print("----- output (last 40 lines) -----" if not args.show else "----- output -----")
+        lines = output.splitlines()
+        print("\n".join(lines if args.show else lines[-40:]))
+        print("-----")
+    for pr in problems:
+        print("FAIL: " + pr)
+    if not problems:
+        print("PASS")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
