@@ -32,3 +32,7 @@ foreach(case ni_ni ni_al wall_plane wall_mesh ramp)
 endforeach()
 sinter_integration_test(NAME two_body.ni_ni_long SCRIPT test_two_body.py ARGS ni_ni_long
                         LABEL long TIMEOUT 300)
+
+# 2. 1 vs 2 MPI ranks (read_data packing; drift across ranks and images)
+sinter_integration_test(NAME parallel SCRIPT test_parallel.py LABEL quick PROCESSORS 2
+                        TIMEOUT 300)

@@ -107,6 +107,8 @@ def run(input_text, directory, name, np_ranks=1, timeout=300, expect_failure=Fal
         if os.geteuid() == 0:
             cmd.append("--allow-run-as-root")
         env["OMPI_MCA_btl_vader_single_copy_mechanism"] = "none"
+        # the 2 cores are shared: let waiting ranks yield instead of spinning
+        env["OMPI_MCA_mpi_yield_when_idle"] = "1"
     cmd += [launcher(), "-in", infile, "-log", logfile, "-echo", "none"]
     # (no "-screen none": fix mesh/surface then writes to a NULL screen and crashes)
     t0 = time.time()
