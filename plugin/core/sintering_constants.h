@@ -5,6 +5,7 @@ namespace sinter {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kBoltzmann = 1.380649e-23;   // J/K
-constexpr double kGasConstant = 8.314462618;  // J/(mol K) = N_A k_B
+constexpr double kAvogadro = 6.02214076e23;    // 1/mol
+constexpr double kGasConstant = kAvogadro * kBoltzmann;  // J/(mol K)
 
 }  // namespace sinter

@@ -18,7 +18,7 @@ namespace sinter {
 struct PairLaw {
   double surfaceEnergy = 0.0;        // gamma [J/m^2]
   double diffusionParameter = 0.0;   // Delta [m^5/(N s)]
-  double tangentialViscosity = 0.0;  // eta [-]
+  double viscosityRatio = 0.0;       // eta [-] (property tangentialViscosity)
   double maxOverlapFactor = 0.0;     // c_max [-], 0 = sintering never stops
   double effectiveModulus = 0.0;     // E* [Pa] of the neck beyond the cap
 };
@@ -55,7 +55,7 @@ inline double neckStiffness(double effectiveModulus, double neckRadius) {
 struct NormalContact {
   double forceAlongN = 0.0;          // on i, > 0 attractive (towards j)
   double normalViscosity = 0.0;      // eta_n used in the dashpot
-  double tangentialViscosity = 0.0;  // eta_t for the tangential law
+  double tangentialViscosity = 0.0;  // eta_t [N s/m] for the tangential law
   double neckRadiusSq = 0.0;         // a^2 used in the law
   double storedNeckRadiusSq = 0.0;   // new history value (largest a^2 seen)
   bool sinteringEnded = false;       // beyond xi_max: elastic about xi_max
@@ -70,7 +70,8 @@ struct NormalContact {
 // After the cap:     F = -k (xi - xi_max) - eta_n(a_cap) (v.n), F_s = 0,
 // with the neck frozen at a_cap^2 = 4 R* xi_max and k = 2 E* a_cap. The cap
 // is reached when the neck (with memory: the largest neck so far) reaches
-// a_cap; with neck memory the contact then stays elastic.
+// a_cap; with neck memory the contact then stays elastic, and the stored
+// history is a_cap^2 from then on.
 inline NormalContact evaluateNormal(const PairLaw& law, double effRadius,
                                     double overlap, double approachVelocity,
                                     double storedNeckRadiusSq,
@@ -87,13 +88,16 @@ inline NormalContact evaluateNormal(const PairLaw& law, double effRadius,
     if (c.neckRadiusSq >= capNeckSq) {
       c.sinteringEnded = true;
       c.neckRadiusSq = capNeckSq;
+      // store the cap itself (the same expression, so the test above stays
+      // exact next step): the history then shows the neck the law uses
+      if (options.neckMemory) c.storedNeckRadiusSq = capNeckSq;
       const double k = neckStiffness(law.effectiveModulus, std::sqrt(capNeckSq));
       force = -k * (overlap - xiMax);
     }
   }
   c.normalViscosity = normalViscosity(c.neckRadiusSq, law.diffusionParameter);
   c.tangentialViscosity =
-      tangentialViscosity(law.tangentialViscosity, c.neckRadiusSq, effRadius,
+      tangentialViscosity(law.viscosityRatio, c.neckRadiusSq, effRadius,
                           law.diffusionParameter);
   c.forceAlongN = force - c.normalViscosity * approachVelocity;
   return c;

@@ -38,7 +38,8 @@ inline PairForces pairForces(const Sphere& i, const Sphere& j,
   const Eigen::Vector3d d = j.x - i.x;
   const double dist = d.norm();
   const double overlap = i.radius + j.radius - dist;
-  if (!(overlap > 0.0)) return out;
+  // no contact, or coincident centres (no normal defined): no force
+  if (!(overlap > 0.0) || !(dist > 0.0)) return out;
   out.inContact = true;
 
   const Eigen::Vector3d n = d / dist;  // from i towards j

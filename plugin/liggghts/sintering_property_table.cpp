@@ -169,7 +169,7 @@ void SinteringPropertyTable::connect(bool directDiffusion) {
     for (int j = 1; j <= ntypes_; ++j) {
       sinter::PairLaw& law = laws_[i * stride_ + j];
       law.surfaceEnergy = gamma[i * stride_ + j];
-      law.tangentialViscosity = eta[i * stride_ + j];
+      law.viscosityRatio = eta[i * stride_ + j];
       law.maxOverlapFactor = cmax[i * stride_ + j];
       if (directDiffusion_) law.diffusionParameter = delta[i * stride_ + j];
       if (law.maxOverlapFactor > 0.0) {

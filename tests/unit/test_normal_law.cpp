@@ -47,7 +47,7 @@ PairLaw referenceLaw() {
   PairLaw law;
   law.surfaceEnergy = 2.0;
   law.diffusionParameter = 1e-30;
-  law.tangentialViscosity = 0.01;
+  law.viscosityRatio = 0.01;
   law.maxOverlapFactor = 0.0;
   law.effectiveModulus = 1e11;
   return law;
@@ -260,10 +260,10 @@ TEST(EvaluateNormal, BeyondTheCapTheNeckIsFrozenAtTheCap) {
   EXPECT_REL_NEAR(c.neckRadiusSq, kCapNeckSq, kRel);
   EXPECT_REL_NEAR(c.normalViscosity, kCapEtaN, kRel);
   EXPECT_REL_NEAR(c.tangentialViscosity, kCapEtaT, kRel);
-  // history: "largest a^2 seen" (sintering_law.h), at least the cap, so the
-  // contact stays elastic at the next step
-  EXPECT_REL_NEAR(c.storedNeckRadiusSq, 5e-11, kRel);
-  EXPECT_GE(c.storedNeckRadiusSq, kCapNeckSq);
+  // history: the cap itself (sintering_law.h), so the contact stays elastic
+  // at the next step and the history shows the neck the law uses
+  EXPECT_EQ(c.storedNeckRadiusSq, c.neckRadiusSq);
+  EXPECT_REL_NEAR(c.storedNeckRadiusSq, kCapNeckSq, kRel);
 }
 
 // History value of a contact that has just reached the cap, as the core

@@ -45,7 +45,7 @@ PairLaw referenceLaw() {
   PairLaw law;
   law.surfaceEnergy = 2.0;
   law.diffusionParameter = 1e-30;
-  law.tangentialViscosity = 0.01;
+  law.viscosityRatio = 0.01;
   law.maxOverlapFactor = 0.0;
   law.effectiveModulus = 1e11;
   return law;
