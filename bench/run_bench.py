@@ -1,0 +1,540 @@
+#!/usr/bin/python3
+"""Benchmark: cost per step of `model sintering tangential sintering` against
+LIGGGHTS' built-in `model hertz tangential history` on the same packing.
+
+Not a test: it prints timings and writes them as CSV.  See bench/README.md.
+
+    ./sinter bench [options]                 (builds, then runs this)
+    /usr/bin/python3 bench/run_bench.py --build BUILD_DIR [options]
+
+Every configuration (model x MPI ranks) is run --repeats times, interleaved
+(all configurations once, then all again, ...), and medians are quoted.
+"""
+
+import argparse
+import csv
+import datetime
+import json
+import math
+import os
+import platform
+import re
+import signal
+import statistics
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import packing  # noqa: E402
+
+# --------------------------------------------------------------------------
+# Materials.  Type 1 = Ni, type 2 = Al2O3.  Sintering data as in the
+# project's two-particle example (mixed values are placeholders that are fine
+# for timing); elastic data from MODEL.md section 4.
+# --------------------------------------------------------------------------
+DENSITY = (8900.0, 3950.0)          # kg/m^3, physical
+YOUNG = (200e9, 380e9)              # Pa
+POISSON = (0.31, 0.22)
+RESTITUTION = 0.5
+FRICTION = 0.5
+SINTER = {  # 2x2 matrices, row-major 11 12 21 22
+    "surfaceEnergy": (2.0, 1.5, 1.5, 1.0),
+    "boundaryDiffusivity": (3.5e-15, 1e-10, 1e-10, 1.3e-8),
+    "activationEnergy": (115e3, 300e3, 300e3, 475e3),
+    "atomicVolume": (1.09e-29, 1e-29, 1e-29, 8.47e-30),
+    "tangentialViscosity": (0.01, 0.01, 0.01, 0.01),
+}
+TEMPERATURE = 1500.0                # K
+K_B = 1.380649e-23
+R_GAS = 8.314462618
+
+MODELS = {
+    # name: (pair_style model string, extra neigh_modify keywords)
+    "hertz": ("hertz tangential history", ""),
+    "sintering": ("sintering tangential sintering", ""),
+    # control: hertz with the neighbour cutoff the sintering model forces
+    # (it registers contact_distance_factor 1.01), i.e. identical lists
+    "hertz-cdf": ("hertz tangential history", "contact_distance_factor 1.01"),
+}
+
+
+def log(msg):
+    print(msg, flush=True)
+
+
+# --------------------------------------------------------------------------
+# Packing and the time-step / mass-scaling choice
+# --------------------------------------------------------------------------
+def get_packing(out_dir, n, seed, solid_fraction):
+    pdir = os.path.join(out_dir, "packings")
+    os.makedirs(pdir, exist_ok=True)
+    stem = "packing_n%d_seed%d_phi%.3f" % (n, seed, solid_fraction)
+    data = os.path.join(pdir, stem + ".data")
+    meta = os.path.join(pdir, stem + ".json")
+    npz = os.path.join(pdir, stem + ".npz")
+    if os.path.exists(data) and os.path.exists(meta) and os.path.exists(npz):
+        z = np.load(npz)
+        p = packing.Packing(z["x"], z["radius"], z["types"], float(z["box"]))
+        with open(meta) as f:
+            return data, p, json.load(f)
+    log("generating packing: %d spheres, seed %d, solid fraction %.3f (once; cached in %s)"
+        % (n, seed, solid_fraction, pdir))
+    t0 = time.time()
+    p = packing.generate(n, seed=seed, solid_fraction=solid_fraction, log=log)
+    stats = packing.contact_stats(p)
+    stats["seed"] = seed
+    stats["generation_seconds"] = round(time.time() - t0, 1)
+    packing.write_data(p, data, "bench packing: %d spheres, seed %d, phi %.3f, Z %.2f"
+                       % (n, seed, solid_fraction, stats["coordination"]))
+    np.savez(npz, x=p.x, radius=p.radius, types=p.types, box=p.box)
+    with open(meta, "w") as f:
+        json.dump(stats, f, indent=1)
+    return data, p, stats
+
+
+def diffusion_parameter(a, b):
+    k = (a - 1) * 2 + (b - 1)
+    om = SINTER["atomicVolume"][k]
+    dd = SINTER["boundaryDiffusivity"][k]
+    q = SINTER["activationEnergy"][k]
+    return om * dd * math.exp(-q / (R_GAS * TEMPERATURE)) / (K_B * TEMPERATURE)
+
+
+def mass_scaling(p, dt, safety):
+    """Density scale S (applied to both types, both models) such that the
+    explicit viscous update of the sintering law is stable with margin:
+    dt * max_p sum_c eta_c (1/m_p + 1/m_q) <= 2 / safety  (Gershgorin bound on
+    the damping matrix; eta_c = eta_n + eta_t of contact c at its current
+    overlap, neck a^2 = 4 R* xi)."""
+    i, j, ov = packing.overlaps(p)
+    m = ov > 0.0
+    i, j, ov = i[m], j[m], ov[m]
+    rs = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j])
+    a2 = 4.0 * rs * ov
+    delta = np.empty_like(ov)
+    eta_t = np.empty_like(ov)
+    for ta in (1, 2):
+        for tb in (1, 2):
+            sel = (p.types[i] == ta) & (p.types[j] == tb)
+            delta[sel] = diffusion_parameter(ta, tb)
+            eta_t[sel] = SINTER["tangentialViscosity"][(ta - 1) * 2 + (tb - 1)]
+    eta = math.pi * a2 * a2 / (8.0 * delta) + eta_t * math.pi * a2 * 4.0 * rs * rs / (8.0 * delta)
+    rho = np.where(p.types == 1, DENSITY[0], DENSITY[1])
+    mass = 4.0 / 3.0 * math.pi * p.radius ** 3 * rho
+    w = eta * (1.0 / mass[i] + 1.0 / mass[j])
+    rate = np.bincount(i, weights=w, minlength=len(mass)) + np.bincount(j, weights=w, minlength=len(mass))
+    s_min = dt * rate.max() * safety / 2.0
+    scale = 10.0 ** math.ceil(math.log10(s_min))
+    return scale, float(eta.max())
+
+
+# --------------------------------------------------------------------------
+# LIGGGHTS input
+# --------------------------------------------------------------------------
+def pair_matrix(values):
+    return "peratomtypepair 2 " + " ".join("%.10g" % v for v in values)
+
+
+def write_input(path, cfg, model, data_file, scale):
+    pair, neigh_extra = MODELS[model]
+    cap = cfg.max_overlap_factor
+    props = [
+        "fix m1 all property/global youngsModulus peratomtype %g %g" % YOUNG,
+        "fix m2 all property/global poissonsRatio peratomtype %g %g" % POISSON,
+        "fix m3 all property/global coefficientRestitution " + pair_matrix([RESTITUTION] * 4),
+        "fix m4 all property/global coefficientFriction " + pair_matrix([FRICTION] * 4),
+    ]
+    for k, name in enumerate(("surfaceEnergy", "boundaryDiffusivity", "activationEnergy",
+                              "atomicVolume", "tangentialViscosity")):
+        props.append("fix s%d all property/global %s %s" % (k + 1, name, pair_matrix(SINTER[name])))
+    props.append("fix s6 all property/global maxOverlapFactor " + pair_matrix([cap] * 4))
+    props.append("fix s7 all property/global sinteringTemperature scalar %g" % TEMPERATURE)
+    stamp = os.path.join(HERE, "cpustamp.sh")
+    text = """# generated by bench/run_bench.py -- model: {model}
+# Identical for every model except the pair_style line (and, for the
+# hertz-cdf control, neigh_modify contact_distance_factor).
+atom_style      granular
+atom_modify     map array
+boundary        p p p
+newton          off
+communicate     single vel yes
+units           si
+hard_particles  yes
+read_data       {data}
+# mass (density) scaling S = {scale:g} for both types and both models
+set type 1 density {rho1:.10g}
+set type 2 density {rho2:.10g}
+neighbor        {skin:.10g} bin
+neigh_modify    delay 0 every {every} check no {neigh_extra}
+# every property of both models is defined in both runs
+{props}
+pair_style gran model {pair}
+pair_coeff * *
+fix integ all nve/sphere
+timestep {dt:g}
+variable vmag atom sqrt(vx*vx+vy*vy+vz*vz)
+compute vmax all reduce max v_vmag
+
+# warm-up: contact histories exist, caches are warm
+thermo_style custom step atoms ke
+thermo {thermo}
+run {warmup}
+
+# state before the timed window
+compute cz1 all contact/atom
+compute z1 all reduce ave c_cz1
+thermo_style custom step atoms ke c_vmax c_z1
+run 0 post no
+variable bz equal c_z1
+variable bke equal ke
+variable bvmax equal c_vmax
+print "BENCH_BEFORE z=${{bz}} ke=${{bke}} vmax=${{bvmax}}"
+uncompute z1
+uncompute cz1
+
+# the timed window
+compute dsp all displace/atom
+compute dmax all reduce max c_dsp[4]
+thermo_style custom step atoms ke
+thermo {thermo}
+print "BENCH_TIMED_BEGIN"
+shell {stamp} {cpufile} begin
+run {steps}
+shell {stamp} {cpufile} end
+print "BENCH_TIMED_END"
+
+# state after the timed window
+compute cz2 all contact/atom
+compute z2 all reduce ave c_cz2
+thermo_style custom step atoms ke c_vmax c_z2 c_dmax
+run 0 post no
+variable az equal c_z2
+variable ake equal ke
+variable avmax equal c_vmax
+variable admax equal c_dmax
+variable aatoms equal atoms
+print "BENCH_AFTER z=${{az}} ke=${{ake}} vmax=${{avmax}} dmax=${{admax}} atoms=${{aatoms}}"
+""".format(model=model, data=data_file, scale=scale, rho1=DENSITY[0] * scale,
+           rho2=DENSITY[1] * scale, skin=cfg.skin, every=cfg.reneigh_every,
+           neigh_extra=neigh_extra, props="\n".join(props), pair=pair, dt=cfg.dt,
+           thermo=cfg.thermo, warmup=cfg.warmup, steps=cfg.steps, stamp=stamp,
+           cpufile="{cpufile}")
+    with open(path, "w") as f:
+        f.write(text)
+
+
+# --------------------------------------------------------------------------
+# Running and parsing
+# --------------------------------------------------------------------------
+def parse_log(text):
+    """Numbers of the timed run (between the BENCH_TIMED markers)."""
+    r = {}
+    b = text.find("\nBENCH_TIMED_BEGIN\n")
+    e = text.find("\nBENCH_TIMED_END\n")
+    if b < 0 or e < 0:
+        raise RuntimeError("timed-run markers missing from the log")
+    sec = text[b:e]
+
+    def num(pattern, s=sec, cast=float):
+        m = re.search(pattern, s)
+        if not m:
+            raise RuntimeError("pattern %r not in log" % pattern)
+        return cast(m.group(1))
+
+    r["loop_s"] = num(r"Loop time of ([0-9.eE+-]+) on")
+    r["procs"] = num(r"Loop time of [0-9.eE+-]+ on (\d+) procs", cast=int)
+    r["steps"] = num(r"procs for (\d+) steps", cast=int)
+    for key, label in (("pair_s", "Pair"), ("neigh_s", "Neigh"), ("comm_s", "Comm"),
+                       ("output_s", "Outpt"), ("other_s", "Other")):
+        r[key] = num(r"\n%s\s+time \(%%\) = ([0-9.eE+-]+)" % label)
+    r["nghost_ave"] = num(r"Nghost:\s+([0-9.eE+-]+) ave")
+    r["neighs_ave_per_rank"] = num(r"Neighs:\s+([0-9.eE+-]+) ave")
+    r["total_neighbors"] = num(r"Total # of neighbors = (\d+)", cast=int)
+    r["neighs_per_atom"] = num(r"Ave neighs/atom = ([0-9.eE+-]+)")
+    r["neighbor_builds"] = num(r"Neighbor list builds = (\d+)", cast=int)
+    r["dangerous_builds"] = num(r"Dangerous builds = (\d+)", cast=int)
+    m = re.search(r"(?m)^BENCH_BEFORE z=(\S+) ke=(\S+) vmax=(\S+)", text)
+    r["z_before"], r["ke_before"], r["vmax_before"] = (float(v) for v in m.groups())
+    m = re.search(r"(?m)^BENCH_AFTER z=(\S+) ke=(\S+) vmax=(\S+) dmax=(\S+) atoms=(\S+)", text)
+    r["z_after"], r["ke_after"], r["vmax_after"], r["dmax_after"] = (float(v) for v in m.groups()[:4])
+    r["atoms_after"] = int(float(m.group(5)))
+    return r
+
+
+def parse_cpu(path):
+    stamps = {}
+    with open(path) as f:
+        for line in f:
+            label, pid, ut, st, tck = line.split()
+            stamps[label] = (int(ut) + int(st)) / float(tck)
+    return stamps["end"] - stamps["begin"]
+
+
+def run_one(cfg, model, ranks, rep, inputs, out_dir, natoms, rmean):
+    tag = "%s_np%d_r%02d" % (model, ranks, rep)
+    logdir = os.path.join(out_dir, "logs")
+    os.makedirs(logdir, exist_ok=True)
+    logfile = os.path.join(logdir, tag + ".log")
+    cpufile = os.path.join(logdir, tag + ".cpu")
+    infile = os.path.join(logdir, tag + ".in")
+    for f in (logfile, cpufile):
+        if os.path.exists(f):
+            os.remove(f)
+    with open(inputs[model]) as f:
+        text = f.read().replace("{cpufile}", cpufile)
+    with open(infile, "w") as f:
+        f.write(text)
+    exe = os.path.join(cfg.build, "bin", "liggghts-sinter")
+    cmd = ["mpirun", "-np", str(ranks), "--bind-to", "none", exe,
+           "-in", infile, "-log", logfile, "-screen", "none"]
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    t0 = time.time()
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            env=env, cwd=logdir, start_new_session=True)
+    try:
+        output, _ = proc.communicate(timeout=cfg.timeout)
+    except subprocess.TimeoutExpired:
+        # LIGGGHTS catches SIGTERM; kill the process group this call started
+        os.killpg(proc.pid, signal.SIGKILL)
+        output, _ = proc.communicate()
+        raise RuntimeError("%s: timed out after %d s" % (tag, cfg.timeout))
+    wall = time.time() - t0
+    text = open(logfile).read() if os.path.exists(logfile) else ""
+    if proc.returncode != 0:
+        tail = "\n".join((text or output.decode(errors="replace")).splitlines()[-15:])
+        raise RuntimeError("%s: exit code %d\n%s" % (tag, proc.returncode, tail))
+    r = parse_log(text)
+    r["cpu_rank0_s"] = parse_cpu(cpufile)
+    r.update(model=model, ranks=ranks, repeat=rep, process_wall_s=round(wall, 2),
+             log=os.path.relpath(logfile, out_dir))
+    n = r["steps"]
+    r["us_per_step"] = r["loop_s"] / n * 1e6
+    r["pair_us_per_step"] = r["pair_s"] / n * 1e6
+    r["neigh_us_per_step"] = r["neigh_s"] / n * 1e6
+    r["cpu_us_per_step"] = r["cpu_rank0_s"] / n * 1e6
+    # physical sanity of the timed window
+    problems = []
+    if r["atoms_after"] != natoms:
+        problems.append("lost atoms")
+    if not all(math.isfinite(r[k]) for k in ("ke_after", "vmax_after", "dmax_after")):
+        problems.append("non-finite state")
+    if r["dmax_after"] > 0.05 * rmean:
+        problems.append("max displacement %.3g > 5%% of mean radius" % r["dmax_after"])
+    if abs(r["z_after"] - r["z_before"]) > 0.05 * r["z_before"]:
+        problems.append("coordination changed %.3f -> %.3f" % (r["z_before"], r["z_after"]))
+    if r["dangerous_builds"]:
+        problems.append("dangerous neighbour builds")
+    r["sane"] = "yes" if not problems else "NO: " + "; ".join(problems)
+    return r
+
+
+# --------------------------------------------------------------------------
+# Summary
+# --------------------------------------------------------------------------
+def median(xs):
+    return statistics.median(xs) if xs else float("nan")
+
+
+def summarize(rows, models, ranks_list):
+    summary = []
+    for ranks in ranks_list:
+        by = {m: [r for r in rows if r["model"] == m and r["ranks"] == ranks] for m in models}
+        base = by.get("hertz")
+        for m in models:
+            rs = by[m]
+            if not rs:
+                continue
+            s = {"ranks": ranks, "model": m, "runs": len(rs)}
+            for key in ("us_per_step", "pair_us_per_step", "neigh_us_per_step", "cpu_us_per_step"):
+                vals = [r[key] for r in rs]
+                s[key + "_median"] = median(vals)
+                s[key + "_min"] = min(vals)
+                s[key + "_max"] = max(vals)
+            s["total_neighbors"] = rs[0]["total_neighbors"]
+            s["neighs_per_atom"] = rs[0]["neighs_per_atom"]
+            s["nghost_ave"] = rs[0]["nghost_ave"]
+            s["neighbor_builds"] = rs[0]["neighbor_builds"]
+            s["z_before"] = rs[0]["z_before"]
+            s["all_sane"] = all(r["sane"] == "yes" for r in rs)
+            for key, name in (("us_per_step", "ratio_loop"), ("pair_us_per_step", "ratio_pair"),
+                              ("cpu_us_per_step", "ratio_cpu")):
+                if base:
+                    s[name] = s[key + "_median"] / median([r[key] for r in base])
+                    # paired: run k of this model against run k of hertz (adjacent in time)
+                    pairs = {r["repeat"]: r[key] for r in base}
+                    pr = [r[key] / pairs[r["repeat"]] for r in rs if r["repeat"] in pairs]
+                    s[name + "_paired_median"] = median(pr)
+                else:
+                    s[name] = s[name + "_paired_median"] = float("nan")
+            summary.append(s)
+    return summary
+
+
+def format_table(summary, cfg, pstats, scale):
+    lines = []
+    add = lines.append
+    add("")
+    add("Sintering vs Hertz: cost per time step (medians of %d interleaved runs each)" % cfg.repeats)
+    add("packing: %d spheres (2 types), periodic cube, solid fraction %.3f, %.2f contacts/sphere, "
+        "mean overlap/(2R*) %.4f; %d steps timed after %d warm-up steps; dt %g s; "
+        "density scale %g; skin %g m; rebuild every %d steps"
+        % (pstats["particles"], pstats["solid_fraction"], pstats["coordination"],
+           pstats["overlap_over_2Rstar_mean"], cfg.steps, cfg.warmup, cfg.dt, scale,
+           cfg.skin, cfg.reneigh_every))
+    add("NOTE: timings were taken on a shared, noisy 2-core machine; Loop/Pair are wall clock "
+        "(LIGGGHTS 'Loop time' and 'Pair time'), CPU is rank-0 user+sys CPU time of the timed run.")
+    add("")
+    hdr = ("%5s %-10s %4s %12s %10s %10s %10s %9s %9s %9s %9s %8s %6s"
+           % ("ranks", "model", "runs", "Loop us/st", "(min)", "Pair us/st", "CPU us/st",
+              "ratio", "ratio", "ratio", "neighs", "neighs", "sane"))
+    add(hdr)
+    add("%5s %-10s %4s %12s %10s %10s %10s %9s %9s %9s %9s %8s %6s"
+        % ("", "", "", "median", "", "median", "median", "Loop", "Pair", "CPU", "total", "/atom", ""))
+    add("-" * len(hdr))
+    for s in summary:
+        add("%5d %-10s %4d %12.1f %10.1f %10.1f %10.1f %9.3f %9.3f %9.3f %9d %8.3f %6s"
+            % (s["ranks"], s["model"], s["runs"], s["us_per_step_median"], s["us_per_step_min"],
+               s["pair_us_per_step_median"], s["cpu_us_per_step_median"], s["ratio_loop"],
+               s["ratio_pair"], s["ratio_cpu"], s["total_neighbors"], s["neighs_per_atom"],
+               "yes" if s["all_sane"] else "NO"))
+    add("")
+    add("ratio = median(model) / median(hertz) at the same rank count; paired medians "
+        "(run k vs hertz run k) are in summary.csv.")
+    add("hertz-cdf = hertz with neigh_modify contact_distance_factor 1.01, the neighbour "
+        "cutoff the sintering model registers: the equal-neighbour-list control.")
+    for ranks in sorted(set(s["ranks"] for s in summary)):
+        sint = [s for s in summary if s["ranks"] == ranks and s["model"] == "sintering"]
+        if sint:
+            s = sint[0]
+            add("  np=%d: sintering/hertz = %.3f (Loop), %.3f (Pair), %.3f (CPU)  -> goal <= 1.0: %s"
+                % (ranks, s["ratio_loop"], s["ratio_pair"], s["ratio_cpu"],
+                   "met" if s["ratio_loop"] <= 1.0 else "NOT met"))
+    return "\n".join(lines)
+
+
+def write_csv(path, rows, keys=None):
+    if not rows:
+        return
+    keys = keys or list(rows[0].keys())
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items()})
+
+
+# --------------------------------------------------------------------------
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"),
+                    help="build directory with bin/liggghts-sinter (default: %(default)s)")
+    ap.add_argument("--out", default=os.path.join(ROOT, "results", "bench"),
+                    help="output directory (default: %(default)s)")
+    ap.add_argument("--particles", type=int, default=10000)
+    ap.add_argument("--steps", type=int, default=500, help="timed steps per run")
+    ap.add_argument("--warmup", type=int, default=50, help="untimed steps before the timed run")
+    ap.add_argument("--repeats", type=int, default=5, help="runs per configuration, interleaved")
+    ap.add_argument("--ranks", default="1,2", help="comma-separated MPI rank counts")
+    ap.add_argument("--models", default="hertz,sintering,hertz-cdf",
+                    help="comma-separated, from: " + ", ".join(MODELS))
+    ap.add_argument("--seed", type=int, default=12345, help="packing generator seed")
+    ap.add_argument("--solid-fraction", type=float, default=0.67)
+    ap.add_argument("--dt", type=float, default=1e-6, help="time step [s], both models")
+    ap.add_argument("--stability-safety", type=float, default=20.0,
+                    help="margin on the explicit viscous stability limit for the mass scaling")
+    ap.add_argument("--skin", type=float, default=2e-7, help="neighbour skin [m]")
+    ap.add_argument("--reneigh-every", type=int, default=20,
+                    help="rebuild neighbour lists every N steps (check no), both models")
+    ap.add_argument("--thermo", type=int, default=100, help="thermo output every N steps")
+    ap.add_argument("--max-overlap-factor", type=float, default=0.0,
+                    help="sintering maxOverlapFactor c_max (0 = never stops)")
+    ap.add_argument("--timeout", type=int, default=600, help="seconds per run")
+    cfg = ap.parse_args()
+    cfg.build = os.path.abspath(cfg.build)
+    cfg.out = os.path.abspath(cfg.out)
+    models = [m.strip() for m in cfg.models.split(",") if m.strip()]
+    for m in models:
+        if m not in MODELS:
+            ap.error("unknown model %r" % m)
+    if "hertz" not in models:
+        ap.error("the hertz baseline must be among --models")
+    ranks_list = [int(r) for r in cfg.ranks.split(",") if r.strip()]
+    exe = os.path.join(cfg.build, "bin", "liggghts-sinter")
+    if not os.access(exe, os.X_OK):
+        sys.exit("run_bench.py: %s not found; build first (./sinter build, or cmake --build)" % exe)
+    os.makedirs(cfg.out, exist_ok=True)
+
+    data_file, pk, pstats = get_packing(cfg.out, cfg.particles, cfg.seed, cfg.solid_fraction)
+    scale, eta_max = mass_scaling(pk, cfg.dt, cfg.stability_safety)
+    rmean = float(pk.radius.mean())
+    log("packing: %s  (Z = %.2f, %d contacts, mean overlap/(2R*) = %.4f)"
+        % (os.path.relpath(data_file, cfg.out), pstats["coordination"], pstats["contacts"],
+           pstats["overlap_over_2Rstar_mean"]))
+    log("mass scaling: density x %g for both types and models (largest contact viscosity %.3g N s/m)"
+        % (scale, eta_max))
+
+    inputs = {}
+    idir = os.path.join(cfg.out, "inputs")
+    os.makedirs(idir, exist_ok=True)
+    for m in models:
+        inputs[m] = os.path.join(idir, "in.%s" % m)
+        write_input(inputs[m], cfg, m, data_file, scale)
+
+    plan = []
+    for rep in range(cfg.repeats):
+        for ranks in ranks_list:
+            order = models if rep % 2 == 0 else list(reversed(models))
+            for m in order:
+                plan.append((rep, ranks, m))
+    log("%d runs: %d repeats x ranks %s x models %s, interleaved. Shared machine: expect noise."
+        % (len(plan), cfg.repeats, ranks_list, models))
+    rows = []
+    t_start = time.time()
+    for k, (rep, ranks, m) in enumerate(plan):
+        r = run_one(cfg, m, ranks, rep, inputs, cfg.out, cfg.particles, rmean)
+        r["sequence"] = k
+        rows.append(r)
+        log("  [%2d/%d] np=%d %-10s rep %d: %8.1f us/step (pair %8.1f, cpu %8.1f), "
+            "neighbors %d, builds %d, sane: %s"
+            % (k + 1, len(plan), ranks, m, rep, r["us_per_step"], r["pair_us_per_step"],
+               r["cpu_us_per_step"], r["total_neighbors"], r["neighbor_builds"], r["sane"]))
+
+    summary = summarize(rows, models, ranks_list)
+    table = format_table(summary, cfg, pstats, scale)
+    print(table)
+
+    run_keys = ["sequence", "model", "ranks", "repeat", "steps", "us_per_step", "pair_us_per_step",
+                "neigh_us_per_step", "cpu_us_per_step", "loop_s", "pair_s", "neigh_s", "comm_s",
+                "output_s", "other_s", "cpu_rank0_s", "total_neighbors", "neighs_per_atom",
+                "neighs_ave_per_rank", "nghost_ave", "neighbor_builds", "dangerous_builds",
+                "z_before", "z_after", "ke_before", "ke_after", "vmax_after", "dmax_after",
+                "atoms_after", "sane", "process_wall_s", "log"]
+    write_csv(os.path.join(cfg.out, "runs.csv"), rows, run_keys)
+    write_csv(os.path.join(cfg.out, "summary.csv"), summary)
+    meta = {
+        "date": datetime.datetime.now().isoformat(timespec="seconds"),
+        "host": platform.node(), "cpus": os.cpu_count(),
+        "load_average_at_end": os.getloadavg(),
+        "note": "shared machine: other jobs ran concurrently; runs were interleaved",
+        "build": cfg.build, "options": vars(cfg), "packing": pstats,
+        "density_scale": scale, "bench_seconds": round(time.time() - t_start, 1),
+    }
+    with open(os.path.join(cfg.out, "meta.json"), "w") as f:
+        json.dump(meta, f, indent=1, default=str)
+    with open(os.path.join(cfg.out, "summary.txt"), "w") as f:
+        f.write(table + "\n")
+    log("\nwrote %s/{summary.txt,summary.csv,runs.csv,meta.json}, logs in %s/logs"
+        % (cfg.out, cfg.out))
+    if not all(s["all_sane"] for s in summary):
+        log("WARNING: some runs failed the physical sanity checks (column 'sane' in runs.csv)")
+        return 3
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
