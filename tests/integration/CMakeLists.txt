@@ -36,3 +36,9 @@ sinter_integration_test(NAME two_body.ni_ni_long SCRIPT test_two_body.py ARGS ni
 # 2. 1 vs 2 MPI ranks (read_data packing; drift across ranks and images)
 sinter_integration_test(NAME parallel SCRIPT test_parallel.py LABEL quick PROCESSORS 2
                         TIMEOUT 300)
+
+# 3. write_restart/read_restart keeps the neck history; keyword behaviour
+sinter_integration_test(NAME restart.history SCRIPT test_restart.py ARGS history LABEL quick
+                        TIMEOUT 300)
+sinter_integration_test(NAME restart.keywords SCRIPT test_restart.py ARGS keywords LABEL quick
+                        PROCESSORS 2 TIMEOUT 300)

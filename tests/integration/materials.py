@@ -39,7 +39,7 @@ def _matrix_line(fix_id, name, m):
 
 
 def property_lines(route, delta=None, temperature=T_REF, temperature_variable=None,
-                   gamma=GAMMA, eta_t=ETA_T, cmax=None):
+                   gamma=GAMMA, eta_t=ETA_T, cmax=None, boundary_diffusivity=None):
     """The property fixes for route 'direct' (delta: 2x2 matrix) or
     'arrhenius' (temperature scalar, or temperature_variable: an equal-style
     expression that becomes `variable sinteringTemperature equal ...`)."""
@@ -50,7 +50,8 @@ def property_lines(route, delta=None, temperature=T_REF, temperature_variable=No
     if route == "direct":
         lines.append(_matrix_line("pDelta", "diffusionParameter", delta or direct_delta_matrix()))
     elif route == "arrhenius":
-        lines += [_matrix_line("pDb", "boundaryDiffusivity", BOUNDARY_DIFFUSIVITY),
+        lines += [_matrix_line("pDb", "boundaryDiffusivity",
+                               boundary_diffusivity or BOUNDARY_DIFFUSIVITY),
                   _matrix_line("pQ", "activationEnergy", ACTIVATION_ENERGY),
                   _matrix_line("pOmega", "atomicVolume", ATOMIC_VOLUME)]
         if temperature_variable is not None:

@@ -72,8 +72,12 @@ def dump_lines(every, filename="atoms.dump", local_file="contacts.dump"):
 class Case:
     """Packing, scaling, time step and velocities (all deterministic)."""
 
-    def __init__(self, periodic=(True, True, True), rotation=True, seed=SEED):
+    def __init__(self, periodic=(True, True, True), rotation=True, seed=SEED, route="direct"):
+        """route 'direct': diffusionParameter = DELTA (directDiffusion on);
+        'arrhenius': boundaryDiffusivity chosen so that the Arrhenius route
+        gives the same DELTA at T_REF (same physics, default keyword)."""
         self.rotation = rotation
+        self.route = route
         self.periodic = periodic
         self.p = packing.generate(N_NI, N_AL, R_NI, R_AL, PHI, periodic=periodic, seed=seed)
         p = self.p
@@ -119,11 +123,20 @@ class Case:
         self.p.v = v0
 
     def keywords(self, neck_memory=True):
-        return "neckMemory %s directDiffusion on tangentialRotation %s" % (
-            "on" if neck_memory else "off", "on" if self.rotation else "off")
+        """All three keywords, explicitly (also where they equal the defaults)."""
+        return "neckMemory %s directDiffusion %s tangentialRotation %s" % (
+            "on" if neck_memory else "off", "on" if self.route == "direct" else "off",
+            "on" if self.rotation else "off")
 
     def properties(self):
-        return mat.property_lines("direct", delta=DELTA)
+        if self.route == "direct":
+            return mat.property_lines("direct", delta=DELTA)
+        # delta_b D_0b such that Omega dD exp(-Q/RT)/(kT) = DELTA at T_REF
+        db = [[DELTA[a][b] * lr.K_BOLTZMANN * mat.T_REF
+               / (mat.ATOMIC_VOLUME[a][b]
+                  * math.exp(-mat.ACTIVATION_ENERGY[a][b] / (lr.R_GAS * mat.T_REF)))
+               for b in range(2)] for a in range(2)]
+        return mat.property_lines("arrhenius", temperature=mat.T_REF, boundary_diffusivity=db)
 
     def boundary(self):
         return " ".join("p" if q else "f" for q in self.periodic)
