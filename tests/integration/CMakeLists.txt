@@ -42,3 +42,10 @@ sinter_integration_test(NAME restart.history SCRIPT test_restart.py ARGS history
                         TIMEOUT 300)
 sinter_integration_test(NAME restart.keywords SCRIPT test_restart.py ARGS keywords LABEL quick
                         PROCESSORS 2 TIMEOUT 300)
+
+# 4. action = reaction: momentum (and angular momentum with rotation on)
+sinter_integration_test(NAME momentum SCRIPT test_momentum.py LABEL quick PROCESSORS 2
+                        TIMEOUT 300)
+
+# 5. tangentialRotation off/on: forces, torques, spin signs
+sinter_integration_test(NAME rotation SCRIPT test_rotation.py LABEL quick TIMEOUT 120)
