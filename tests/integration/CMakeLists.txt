@@ -26,12 +26,14 @@ function(sinter_integration_test)
 endfunction()
 
 # 1. two bodies against the closed form of MODEL.md 6
-foreach(case ni_ni ni_al wall_plane wall_mesh ramp)
+foreach(case ni_ni ni_al wall_plane wall_mesh wall_mesh_edge ramp)
   sinter_integration_test(NAME two_body.${case} SCRIPT test_two_body.py ARGS ${case}
                           LABEL quick TIMEOUT 120)
 endforeach()
 sinter_integration_test(NAME two_body.ni_ni_long SCRIPT test_two_body.py ARGS ni_ni_long
                         LABEL long TIMEOUT 300)
+# neck memory with a transiently decreasing overlap, against a Python replay
+sinter_integration_test(NAME neck_memory SCRIPT test_neck_memory.py LABEL quick TIMEOUT 120)
 
 # 2. 1 vs 2 MPI ranks (read_data packing; drift across ranks and images)
 sinter_integration_test(NAME parallel SCRIPT test_parallel.py LABEL quick PROCESSORS 2

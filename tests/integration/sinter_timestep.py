@@ -114,37 +114,57 @@ def predicted_error(m_eff, r_star, gamma, delta_fn, h0, t_end, S, n_out=4000):
 
 
 def simulate_discrete(m_eff, r_star, gamma, delta_fn, h0, S, dt, n_steps, every=1000,
-                      setups=(), dense_until=0):
+                      setups=(), dense_until=0, u_init=0.0, neck_memory=True,
+                      return_neck=False):
     """The relative motion under LIGGGHTS' velocity Verlet (fix nve/sphere).
 
     The pair force at step n is evaluated with the half-step velocity
     u = v(n-1/2) and Delta(T(n dt)); at the steps in `setups` (where an input
     starts a new `run`) LIGGGHTS re-evaluates it in its setup with the
-    full-step velocity v(n) = u + dt F/(2m). Returns (steps, h) at every
-    `every`-th step and at every step up to dense_until (pure Python).
+    full-step velocity v(n) = u + dt F/(2m). u_init is the initial approach
+    velocity (v_i - v_j).n. The neck is a^2 = max(stored, 4 R* h) with neck
+    memory (stored = the largest a^2 of the previous force evaluations; the
+    setup evaluations store nothing, as in the plugin), else 4 R* h.
+    Returns (steps, h[, stored a^2]) at every `every`-th step and at every
+    step up to dense_until (pure Python).
     """
     F_s = 2.25 * math.pi * r_star * gamma
     m = S * m_eff
-    c_eta = 2.0 * math.pi * r_star ** 2
+    c_eta = math.pi / 8.0
     inv_delta = 1.0 / np.broadcast_to(np.asarray(delta_fn(dt * np.arange(n_steps + 1)),
                                                  dtype=float), (n_steps + 1,))
     inv_delta = inv_delta.tolist()
     setups = set(setups)
-    h, u = h0, 0.0
-    f = F_s  # setup of the first run: v = 0
+    h, u = h0, u_init
+    stored = 0.0
+
+    def eta_of(h, n):
+        a2 = 4.0 * r_star * h
+        if neck_memory and stored > a2:
+            a2 = stored
+        return c_eta * a2 * a2 * inv_delta[n], a2
+
+    eta, _ = eta_of(h, 0)
+    f = F_s - eta * u  # setup of the first run
     half = 0.5 * dt / m
-    steps, hs = [0], [h0]
+    steps, hs, necks = [0], [h0], [stored]
     for n in range(1, n_steps + 1):
         u += half * f              # initial_integrate: v(n-1/2) = v(n-1) + dt F/(2m)
         h += dt * u                # x(n) = x(n-1) + dt v(n-1/2)
-        eta = c_eta * h * h * inv_delta[n]
+        eta, a2 = eta_of(h, n)
+        if neck_memory:
+            stored = a2
         f = F_s - eta * u          # pair force with the half-step velocity
         u += half * f              # final_integrate: v(n)
         if n in setups:
+            eta, _ = eta_of(h, n)
             f = F_s - eta * u      # new run: setup force with v(n)
         if n % every == 0 or n <= dense_until:
             steps.append(n)
             hs.append(h)
+            necks.append(stored)
+    if return_neck:
+        return np.array(steps), np.array(hs), np.array(necks)
     return np.array(steps), np.array(hs)
 
 

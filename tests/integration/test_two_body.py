@@ -15,6 +15,8 @@ Cases (one ctest each):
   ni_al       Ni (type 1) and Al2O3 (type 2, r = 0.6 r_Ni), directDiffusion on
   wall_plane  Ni sphere on a primitive zplane of type 2 (Ni-Al2O3 law), direct
   wall_mesh   Ni sphere on a two-triangle STL plane of type 1 (Ni-Ni law), Arrhenius
+  wall_mesh_edge  the same with the contact on the edge shared by the two
+              triangles (LIGGGHTS must count the contact once)
   ramp        two Ni spheres, T an equal-style variable ramp 1400 K -> 1600 K
   ni_ni_long  as ni_ni but to h = 4.5 h0 (label long)
 
@@ -107,6 +109,8 @@ def case_setup(case):
         c.update(types=(1, 2), radii=(R_NI,), wall="plane", route="direct", N_I=3e-4)
     elif case == "wall_mesh":
         c.update(types=(1, 1), radii=(R_NI,), wall="mesh", x_end=2.5)
+    elif case == "wall_mesh_edge":
+        c.update(types=(1, 1), radii=(R_NI,), wall="mesh", x_end=2.5, on_edge=True)
     else:
         lr.fail_now("unknown case %s (see the docstring)" % case)
     i, j = c["types"]
@@ -205,6 +209,8 @@ def input_for(c, choice, directory):
             # LIGGGHTS refuses meshes spanning less than 1e-4 (in SI: 100 um,
             # "dimensions too small"): a 120 um square in a 140 um wide box
             xs, ys = 3.0 * R_NI, -2.0 * R_NI  # inside one triangle, away from the diagonal
+            if c.get("on_edge"):
+                xs, ys = 1.0 * R_NI, 1.0 * R_NI  # on the shared edge of the two triangles
             with open(directory + "/plane.stl", "w") as f:
                 f.write(STL.format(m=lr.fmt(-60.0 * R_NI), p=lr.fmt(60.0 * R_NI)))
             for k in ("xlo", "ylo"):
