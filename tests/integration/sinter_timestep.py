@@ -37,6 +37,10 @@ lag equals the continuous one, so the time step adds only O(dt/t_g) errors.
 Rule used here:  S = N_I_target / max_t N_I(S=1),
                  dt = safety * 2 * min_t tau(t)    (safety 0.5: dt = tau_end, the
                                                     deadbeat step of the scheme).
+choose_for_error() turns a target error into N_I_target (one ODE solve and
+a linear rescale). The number of steps follows: for constant Delta, h0 -> x h0,
+    n_steps = t_end/dt = (x^3 - 1) x^2 / (6 safety N_I),
+independent of Delta, gamma, R* and m: e.g. 3.9e5 steps for x = 3, N_I = 2e-4.
 
 The temperature (hence Delta) may depend on time: then everything is
 evaluated along the quasi-static reference h(t) of h^2 h' = C(t).
@@ -86,6 +90,22 @@ def choose(m_eff, r_star, gamma, delta_fn, h0, t_end, inertial_number=1e-4, safe
         "tau0": tau[0], "tau_end": tau[-1], "tg0": t_g[0], "h_end": h[-1],
         "t_end": t_end, "dt_over_2tau_min": dt / (2.0 * tau.min()),
     }
+
+
+def choose_for_error(m_eff, r_star, gamma, delta_fn, h0, t_end, target_error, safety=0.5):
+    """choose() for a target max relative error of h(t) instead of N_I.
+
+    The inertial error is linear in S for small S and about N_I(h0); start
+    from N_I = target, measure the error with predicted_error(), rescale S
+    (and N_I) once, and return the choice with the 'predicted_error' of the
+    final S. The time step adds about (dt/tau0)/2 of that (the discrete lag,
+    see test_two_body.py), which the caller's margin must cover.
+    """
+    c = choose(m_eff, r_star, gamma, delta_fn, h0, t_end, target_error, safety)
+    e, _, _ = predicted_error(m_eff, r_star, gamma, delta_fn, h0, t_end, c["S"])
+    c = choose(m_eff, r_star, gamma, delta_fn, h0, t_end, target_error * target_error / e, safety)
+    c["predicted_error"], _, _ = predicted_error(m_eff, r_star, gamma, delta_fn, h0, t_end, c["S"])
+    return c
 
 
 def predicted_error(m_eff, r_star, gamma, delta_fn, h0, t_end, S, n_out=4000):
@@ -176,10 +196,9 @@ def _demo():
     r_star = r / 2.0
     h0 = 0.01 * r
     t_end = (27.0 - 1.0) * h0 ** 3 * 8.0 * r_star / (27.0 * gamma * delta)  # h_end = 3 h0
-    c = choose(m_eff, r_star, gamma, lambda t: delta, h0, t_end)
+    c = choose_for_error(m_eff, r_star, gamma, lambda t: delta, h0, t_end, 1e-4)
     print("Ni-Ni r=1um T=1500K Delta=%.3e: " % delta + ", ".join("%s=%.4g" % kv for kv in c.items()))
-    e, _, _ = predicted_error(m_eff, r_star, gamma, lambda t: delta, h0, t_end, c["S"])
-    print("predicted inertial error (ODE) %.3e for N_I %.1e" % (e, c["N_I"]))
+    print("predicted inertial error (ODE) %.3e for N_I %.3e" % (c["predicted_error"], c["N_I"]))
     n, hs = simulate_discrete(m_eff, r_star, gamma, lambda t: delta, h0, c["S"], c["dt"],
                               c["n_steps"], every=100)
     from liggghts_run import closed_form_h

@@ -7,7 +7,8 @@
 h is the centre approach: r_i + r_j - |x_j - x_i| for two free spheres (both
 move), r - (distance of the centre to the wall) for a sphere on a wall, where
 R* = r. Mass scaling S (a density factor) and the time step come from
-sinter_timestep.choose() for a target inertial number; the run fails if the
+sinter_timestep.choose_for_error() for a target inertial error (0.1-0.3 of the
+tolerance); the run fails if the
 relative error of h(t) exceeds 1e-3 anywhere in the run.
 
 Cases (one ctest each):
@@ -93,8 +94,8 @@ endsolid plane
 
 def case_setup(case):
     """Geometry, law and reference of one case."""
-    # x_end = h_end/h0, N_I the target inertial number (steps ~ x^5/N_I)
-    c = {"case": case, "route": "arrhenius", "ramp": None, "x_end": 3.0, "N_I": 2e-4,
+    # x_end = h_end/h0, target the inertial error that sets S (steps ~ x^5/target)
+    c = {"case": case, "route": "arrhenius", "ramp": None, "x_end": 3.0, "target": 2e-4,
          "h0_factor": 0.01}
     if case in ("ni_ni", "ni_ni_long", "ramp"):
         c.update(types=(1, 1), radii=(R_NI, R_NI), wall=None)
@@ -104,9 +105,9 @@ def case_setup(case):
             c["ramp"] = (1400.0, 1600.0)
     elif case == "ni_al":
         c.update(types=(1, 2), radii=(R_NI, 0.6 * R_NI), wall=None, route="direct",
-                 x_end=2.5, N_I=1e-4, h0_factor=0.02)
+                 x_end=2.5, target=1e-4, h0_factor=0.02)
     elif case == "wall_plane":
-        c.update(types=(1, 2), radii=(R_NI,), wall="plane", route="direct", N_I=3e-4)
+        c.update(types=(1, 2), radii=(R_NI,), wall="plane", route="direct", target=3e-4)
     elif case == "wall_mesh":
         c.update(types=(1, 1), radii=(R_NI,), wall="mesh", x_end=2.5)
     elif case == "wall_mesh_edge":
@@ -232,8 +233,9 @@ def main():
     case = sys.argv[1]
     checks = lr.Checks("two-body sintering: " + case)
     c = case_setup(case)
-    choice = sinter_timestep.choose(c["m_eff_unscaled"], c["r_star"], c["gamma"], c["delta_fn"],
-                                    c["h0"], c["t_end"], c["N_I"], SAFETY)
+    choice = sinter_timestep.choose_for_error(c["m_eff_unscaled"], c["r_star"], c["gamma"],
+                                              c["delta_fn"], c["h0"], c["t_end"], c["target"],
+                                              SAFETY)
     # whole number of output intervals after the first N_FIRST steps
     choice["every"] = max(1, (choice["n_steps"] - N_FIRST) // 2000)
     choice["n_steps"] = N_FIRST + choice["every"] * int(
@@ -243,7 +245,7 @@ def main():
         choice["n_steps"] * choice["dt"], choice["S"])
     print("  R*=%.4g m  h0=%.3g m  h_end/h0=%.2f  t_end=%.4g s  Delta(0)=%.4g m^5/(N s)"
           % (c["r_star"], c["h0"], c["x_end"], c["t_end"], float(c["delta_fn"](0.0))))
-    print("  mass scaling S=%.4g  dt=%.4g s  steps=%d  N_I=%.1e  tau0=%.3g s  tau_end=%.3g s"
+    print("  mass scaling S=%.4g  dt=%.4g s  steps=%d  N_I=%.3e  tau0=%.3g s  tau_end=%.3g s"
           "  t_g0=%.3g s  predicted inertial error %.3e"
           % (choice["S"], choice["dt"], choice["n_steps"], choice["N_I"], choice["tau0"],
              choice["tau_end"], choice["tg0"], predicted))
@@ -282,7 +284,7 @@ def main():
     disc = np.max(np.abs(h[ia] / h_py[ib] - 1.0))
     checks.check(len(common) == len(steps), "every output step replayed in Python")
     checks.below(disc, DISCRETE_TOLERANCE, "LIGGGHTS vs the same integrator replayed in Python")
-    print("  RESULT case=%s max_rel_err=%.3e predicted=%.3e vs_ode=%.2e vs_discrete=%.2e S=%.4g dt=%.4g N_I=%.1e steps=%d run=%.1fs"
+    print("  RESULT case=%s max_rel_err=%.3e predicted=%.3e vs_ode=%.2e vs_discrete=%.2e S=%.4g dt=%.4g N_I=%.3e steps=%d run=%.1fs"
           % (case, rel.max(), predicted, dev, disc, choice["S"], choice["dt"], choice["N_I"],
              choice["n_steps"], res.seconds))
     checks.finish()
