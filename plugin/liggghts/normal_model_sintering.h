@@ -17,6 +17,15 @@ NORMAL_MODEL(SINTERING,sintering,40)
 #include "sintering_law.h"
 #include "sintering_property_table.h"
 
+// The implicit integrator (plugin/implicit, docs/implicit.md) hooks in here
+// when its header is on the include path; without it the model is unchanged.
+#if defined(__has_include)
+#if __has_include("sintering_implicit_hook.h")
+#include "sintering_implicit_hook.h"
+#define SINTER_HAVE_IMPLICIT 1
+#endif
+#endif
+
 namespace LIGGGHTS {
 namespace ContactModels {
 
@@ -33,19 +42,32 @@ class NormalModel<SINTERING> : public NormalModelBase {
         table_(lmp, cmb->is_wall()),
         neckOffset_(hsetup->add_history_value("sinteringNeckRadiusSq", "0")) {
     cmb->add_history_offset("sinteringNeckRadiusSq", neckOffset_);
+#ifdef SINTER_HAVE_IMPLICIT
+    implicitIsWall_ = cmb->is_wall();
+#endif
   }
 
   void registerSettings(Settings& settings) {
     settings.registerOnOff("neckMemory", options_.neckMemory, true);
     settings.registerOnOff("directDiffusion", directDiffusion_, false);
+#ifdef SINTER_HAVE_IMPLICIT
+    if (!implicitIsWall_) Sintering::registerImplicitSettings(settings, implicit_);
+#endif
   }
-  void postSettings(IContactHistorySetup*, ContactModelBase*) {}
+  void postSettings(IContactHistorySetup*, ContactModelBase*) {
+#ifdef SINTER_HAVE_IMPLICIT
+    if (!implicitIsWall_) Sintering::implicitAfterSettings(lmp, implicit_);
+#endif
+  }
 
   void connectToProperties(PropertyRegistry&) {
     table_.connect(directDiffusion_);
     // surfacesClose() is only called inside this distance; it is where a
     // neck that was pulled apart is forgotten.
     neighbor->register_contact_dist_factor(1.01);
+#ifdef SINTER_HAVE_IMPLICIT
+    if (!implicitIsWall_) Sintering::implicitConnect(lmp, implicit_, &table_, options_, neckOffset_);
+#endif
   }
 
   double stressStrainExponent() { return 1.0; }
@@ -96,6 +118,10 @@ class NormalModel<SINTERING> : public NormalModelBase {
   int neckOffset_;
   sinter::LawOptions options_;
   bool directDiffusion_ = false;
+#ifdef SINTER_HAVE_IMPLICIT
+  Sintering::ImplicitHookState implicit_;
+  bool implicitIsWall_ = false;
+#endif
 };
 
 }  // namespace ContactModels
