@@ -1,0 +1,575 @@
+#include "fix_insert_stream.h"  // must precede pair_gran.h users (incomplete public header)
+
+#include "fix_sinter_implicit.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "pair_gran.h"
+#include "update.h"
+
+#include "pcg.h"
+#include "sintering_geometry.h"
+#include "sintering_property_table.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using sinter::implicit::ImplicitOptions;
+
+namespace LIGGGHTS {
+namespace Sintering {
+
+const char* const FixSinterImplicit::kId = "implicit";
+const char* const FixSinterImplicit::kStyle = "sinter/implicit";
+
+namespace {
+const char* const kCaller = "pair gran model sintering implicit";
+constexpr double kInertiaSphere = 0.4;  // I = 0.4 m r^2, as fix nve/sphere
+constexpr double kStateMagic = 7.0;     // layout version of the restart state
+// restart state: magic, time, dt, step, total iterations, solves,
+// non-converged, operator applications, rejections, steps, then
+// ImplicitOptions::toArray()
+constexpr int kStateHeader = 10;
+constexpr int kMaxRejections = 12;       // shortenings of one step at most
+constexpr double kRejectionRatio = 3.0;  // reject if a change exceeds 3x the allowed one
+}  // namespace
+static_assert(kStateHeader + ImplicitOptions::kArraySize == FixSinterImplicit::kStateSize,
+              "restart state layout");
+
+FixSinterImplicit::FixSinterImplicit(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  time_integrate = 1;
+  restart_global = 1;
+  vector_flag = 1;
+  size_vector = kVectorSize;
+  global_freq = 1;
+  extvector = 0;
+  comm_forward = 6;
+  dynamic_group_allow = 0;
+}
+
+FixSinterImplicit::~FixSinterImplicit() {}
+
+int FixSinterImplicit::setmask() { return FINAL_INTEGRATE; }
+
+void FixSinterImplicit::fail(const char* what) {
+  error->all(FLERR, (std::string(kCaller) + ": " + what).c_str());
+  std::abort();  // not reached
+}
+
+void FixSinterImplicit::configure(const ImplicitOptions& options) {
+  options_ = options;
+  preconditionerKind_ =
+      static_cast<sinter::implicit::PreconditionerKind>(static_cast<int>(options.preconditioner));
+}
+
+void FixSinterImplicit::attach(const SinteringPropertyTable* table,
+                               const sinter::LawOptions& lawOptions, bool rotation,
+                               int neckOffset) {
+  table_ = table;
+  lawOptions_ = lawOptions;
+  rotation_ = rotation;
+  neckOffset_ = neckOffset;
+  attached_ = true;
+}
+
+void FixSinterImplicit::init() {
+  // attach() runs in the pair style's init (force->init), before this
+  if (!attached_ || !table_)
+    fail("fix implicit was created by 'pair_style gran model sintering ... implicit on', "
+         "but the current pair style is not that one; 'unfix implicit' or restore the pair style");
+  attached_ = false;
+
+  pair_ = dynamic_cast<PairGran*>(force->pair_match("gran", 0));
+  if (!pair_) fail("needs pair_style gran model sintering");
+  if (force->newton_pair) fail("needs newton off (pair gran with contact history requires it)");
+  if (domain->dimension != 3) fail("works in 3d only");
+  if (!atom->sphere_flag || !atom->rmass || !atom->radius || !atom->omega)
+    fail("needs atom_style sphere or granular (per-atom radius, mass and omega)");
+  if (!comm->ghost_velocity) fail("needs 'communicate single vel yes'");
+  if (force->ftm2v != 1.0) fail("needs units si, cgs or lj (ftm2v = 1)");
+  if (igroup != group->find("all")) fail("integrates group all");
+
+  for (int i = 0; i < modify->nfix; ++i) {
+    Fix* f = modify->fix[i];
+    if (f == this) continue;
+    if (f->time_integrate) {
+      std::ostringstream s;
+      s << "fix " << f->id << " (" << f->style << ") also integrates the motion; with 'implicit on' "
+        << "the sintering fix 'implicit' replaces it: 'unfix " << f->id << "', or set 'implicit off'";
+      fail(s.str().c_str());
+    }
+    if (std::strncmp(f->style, "wall/gran", 9) == 0) {
+      std::ostringstream s;
+      s << "fix " << f->id << " (" << f->style << "): wall contacts are not part of the implicit "
+        << "system (docs/implicit.md); use periodic or free boundaries, or 'implicit off'";
+      fail(s.str().c_str());
+    }
+    if (std::strcmp(f->style, "freeze") == 0 || std::strncmp(f->style, "rigid", 5) == 0 ||
+        std::strncmp(f->style, "multisphere", 11) == 0) {
+      std::ostringstream s;
+      s << "fix " << f->id << " (" << f->style << ") is not supported with 'implicit on'";
+      fail(s.str().c_str());
+    }
+  }
+  if (update->dt <= 0.0) fail("the time step must be > 0");
+  commDof_ = rotation_ ? 6 : 3;
+}
+
+void FixSinterImplicit::setup(int) {}
+
+void FixSinterImplicit::globalSum(double* values, int n) {
+  double local[8];
+  for (int k = 0; k < n; ++k) local[k] = values[k];
+  MPI_Allreduce(local, values, n, MPI_DOUBLE, MPI_SUM, world);
+}
+
+int FixSinterImplicit::pack_comm(int n, int* list, double* buf, int, int*) {
+  const int nd = commDof_;
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const double* src = commBuffer_ + static_cast<std::size_t>(list[k]) * nd;
+    for (int a = 0; a < nd; ++a) buf[m++] = src[a];
+  }
+  return nd;
+}
+
+void FixSinterImplicit::unpack_comm(int n, int first, double* buf) {
+  const int nd = commDof_;
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    double* dst = commBuffer_ + static_cast<std::size_t>(first + k) * nd;
+    for (int a = 0; a < nd; ++a) dst[a] = buf[m++];
+  }
+}
+
+// The contacts of this step, from the pair style's neighbour list at the
+// positions where it has just computed the forces.
+void FixSinterImplicit::assemble() {
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int nd = commDof_;
+  const double dt = update->dt;
+  double** x = atom->x;
+  double* radius = atom->radius;
+  double* rmass = atom->rmass;
+  int* type = atom->type;
+
+  network_.reset(nlocal, nall, nd);
+  geometry_.clear();
+  for (int i = 0; i < nlocal; ++i) {
+    const double m = rmass[i];
+    network_.setInertia(i, m / dt, kInertiaSphere * m * radius[i] * radius[i] / dt);
+  }
+
+  NeighList* list = pair_->list;
+  NeighList* hist = pair_->listgranhistory;
+  if (!list) fail("the pair style has no neighbour list");
+  const int dnum = pair_->dnum();
+  const int inum = list->inum;
+  int* ilist = list->ilist;
+  int* numneigh = list->numneigh;
+  int** firstneigh = list->firstneigh;
+  double** firsthist = hist ? hist->firstdouble : nullptr;
+
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    if (i >= nlocal) continue;
+    const double ri = radius[i];
+    const int* jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    const double* allHist = firsthist ? firsthist[i] : nullptr;
+    for (int jj = 0; jj < jnum; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      // the same test as the pair loop: rsq < radsum^2
+      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      const double rj = radius[j];
+      const double radsum = ri + rj;
+      if (!(rsq < radsum * radsum)) continue;
+      const double r = std::sqrt(rsq);
+      const double overlap = radsum - r;
+      const double rStar = sinter::effectiveRadius(ri, rj);
+      const double stored = (allHist && neckOffset_ >= 0) ? allHist[dnum * jj + neckOffset_] : 0.0;
+      const sinter::PairLaw& law = table_->law(type[i], type[j]);
+      const sinter::NormalContact c =
+          sinter::evaluateNormal(law, rStar, overlap, 0.0, stored, lawOptions_);
+
+      sinter::implicit::ViscousContact vc;
+      vc.i = i;
+      vc.j = j;
+      vc.jOwned = j < nlocal;
+      for (int k = 0; k < 3; ++k) vc.n[k] = d[k] / r;
+      vc.etaN = c.normalViscosity;
+      if (c.sinteringEnded)  // elastic neck: F = -k (xi - xi_max), made implicit in x
+        vc.etaN += dt * sinter::neckStiffness(law.effectiveModulus, std::sqrt(c.neckRadiusSq));
+      vc.etaT = c.tangentialViscosity;
+      vc.ci = ri - 0.5 * overlap;
+      vc.cj = rj - 0.5 * overlap;
+      network_.addContact(vc);
+      geometry_.push_back(ContactGeometry{radsum, 2.0 * rStar, overlap});
+    }
+  }
+}
+
+void FixSinterImplicit::applyOperator(const std::vector<double>& p, std::vector<double>& q) {
+  const int nd = commDof_;
+  const std::size_t nOwned = static_cast<std::size_t>(network_.owned()) * nd;
+  std::copy(p.begin(), p.begin() + nOwned, extended_.begin());
+  commBuffer_ = extended_.data();
+  comm->forward_comm_fix(this);
+  q.resize(nOwned);
+  network_.apply(extended_.data(), q.data());
+}
+
+// One solve of (M/dt + C) dv = f at the current positions and velocities.
+sinter::implicit::PcgResult FixSinterImplicit::solve() {
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int nd = commDof_;
+  double** v = atom->v;
+  double** f = atom->f;
+  double** omega = atom->omega;
+  double** torque = atom->torque;
+
+  assemble();
+  network_.diagonalBlocks(blocks_);
+  if (!preconditioner_.build(preconditionerKind_, nd, blocks_))
+    fail("a diagonal block of M/dt + C is not positive definite (negative mass or viscosity?)");
+
+  // right-hand side: the forces (and torques) that the pair style and the
+  // other fixes computed at (x_k, v_k); the unknown is the velocity change
+  rhs_.assign(static_cast<std::size_t>(nlocal) * nd, 0.0);
+  for (int i = 0; i < nlocal; ++i) {
+    for (int a = 0; a < 3; ++a) rhs_[i * nd + a] = f[i][a];
+    if (nd == 6)
+      for (int a = 0; a < 3; ++a) rhs_[i * nd + 3 + a] = torque[i][a];
+  }
+  extended_.assign(static_cast<std::size_t>(nall) * nd, 0.0);
+
+  // The tolerance is relative to the right-hand side of the velocity form
+  // (M/dt + C) v_{k+1} = M v_k/dt + F_s, i.e. to ||A v_k + f||: a relative
+  // accuracy of the new velocities, not of their (small) change.
+  solution_.assign(rhs_.size(), 0.0);
+  for (int i = 0; i < nlocal; ++i) {
+    for (int a = 0; a < 3; ++a) solution_[i * nd + a] = v[i][a];
+    if (nd == 6)
+      for (int a = 0; a < 3; ++a) solution_[i * nd + 3 + a] = omega[i][a];
+  }
+  std::vector<double> av;
+  applyOperator(solution_, av);
+  double ref = 0.0;
+  for (std::size_t k = 0; k < av.size(); ++k) ref += (av[k] + rhs_[k]) * (av[k] + rhs_[k]);
+  globalSum(&ref, 1);
+  ref = std::sqrt(ref);
+  operatorApplications_ += 1.0;
+
+  solution_.assign(rhs_.size(), 0.0);
+  const sinter::implicit::PcgResult res = sinter::implicit::pcg(
+      rhs_, solution_,
+      [this](const std::vector<double>& p, std::vector<double>& q) { applyOperator(p, q); },
+      [this](const std::vector<double>& r, std::vector<double>& z) { preconditioner_.apply(r, z); },
+      [this](double* values, int n) { globalSum(values, n); }, options_.tolerance,
+      static_cast<int>(options_.maxIterations), ref);
+  operatorApplications_ += res.iterations;
+  totalIterations_ += res.iterations;
+  totalSolves_ += 1.0;
+
+  if (res.breakdown || !std::isfinite(res.residualNorm)) {
+    std::ostringstream s;
+    s << "conjugate gradient broke down at step " << update->ntimestep << " after "
+      << res.iterations << " iterations (the operator is not positive definite or a value "
+      << "is not finite)";
+    fail(s.str().c_str());
+  }
+  return res;
+}
+
+// Largest ratio, over contacts and spheres, of the change this solution
+// would make in one step to the change the step control allows.
+double FixSinterImplicit::changeRatio(double dt) {
+  const int nlocal = atom->nlocal;
+  const int nd = commDof_;
+  double** v = atom->v;
+  // ghost copies of the solution
+  std::copy(solution_.begin(), solution_.end(), extended_.begin());
+  commBuffer_ = extended_.data();
+  comm->forward_comm_fix(this);
+  double ratio = 0.0;
+  const std::vector<sinter::implicit::ViscousContact>& contacts = network_.contacts();
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const sinter::implicit::ViscousContact& c = contacts[k];
+    const double* dvi = &extended_[static_cast<std::size_t>(c.i) * nd];
+    const double* dvj = &extended_[static_cast<std::size_t>(c.j) * nd];
+    double rate = 0.0;
+    for (int a = 0; a < 3; ++a) rate += (v[c.i][a] + dvi[a] - v[c.j][a] - dvj[a]) * c.n[a];
+    const double ref = std::max(geometry_[k].overlap, options_.overlapFloor * geometry_[k].twoRStar);
+    if (ref > 0.0) ratio = std::max(ratio, dt * std::fabs(rate) / (options_.maxOverlapChange * ref));
+  }
+  const double skin = neighbor->skin;
+  if (skin > 0.0)
+    for (int i = 0; i < nlocal; ++i) {
+      double s2 = 0.0;
+      for (int a = 0; a < 3; ++a) s2 += (v[i][a] + solution_[i * nd + a]) * (v[i][a] + solution_[i * nd + a]);
+      ratio = std::max(ratio, dt * std::sqrt(s2) / (options_.maxDisplacement * skin));
+    }
+  double global = ratio;
+  MPI_Allreduce(&ratio, &global, 1, MPI_DOUBLE, MPI_MAX, world);
+  return global;
+}
+
+void FixSinterImplicit::setStepOfThisStep(double dt) {
+  // the time up to the previous step keeps the old step size
+  update->atime += (update->ntimestep - 1 - update->atimestep) * update->dt;
+  update->atimestep = update->ntimestep - 1;
+  update->dt = dt;
+  if (force->pair) force->pair->reset_dt();
+  for (int i = 0; i < modify->nfix; ++i) modify->fix[i]->reset_dt();
+}
+
+void FixSinterImplicit::final_integrate() {
+  if (!table_ || !pair_) fail("not initialised");
+  const int nlocal = atom->nlocal;
+  const int nd = commDof_;
+  double** x = atom->x;
+  double** v = atom->v;
+  double** omega = atom->omega;
+  double** torque = atom->torque;
+  double* radius = atom->radius;
+  double* rmass = atom->rmass;
+
+  sinter::implicit::PcgResult res = solve();
+  rejectedSteps_ = 0;
+  if (options_.adaptive) {
+    // Step rejection: a contact that formed during the last step (tiny
+    // neck, tiny viscosity) can make this step change overlaps far more
+    // than the controller allowed; shorten the step and solve again.
+    for (int attempt = 0; attempt < kMaxRejections; ++attempt) {
+      const double ratio = changeRatio(update->dt);
+      if (ratio <= kRejectionRatio) break;
+      double dtNew = update->dt * std::max(0.05, 0.9 / ratio);
+      if (options_.minTimestep > 0.0) dtNew = std::max(dtNew, options_.minTimestep);
+      if (!(dtNew < update->dt)) break;
+      setStepOfThisStep(dtNew);
+      ++rejectedSteps_;
+      totalRejections_ += 1.0;
+      res = solve();
+    }
+  }
+  const double dt = update->dt;
+
+  lastIterations_ = res.iterations;
+  lastResidual_ = res.relativeResidual;
+  lastDt_ = dt;
+  totalSteps_ += 1.0;
+  double nc = static_cast<double>(network_.contacts().size());
+  MPI_Allreduce(&nc, &contactsGlobal_, 1, MPI_DOUBLE, MPI_SUM, world);
+
+  if (!res.converged) {
+    nonConverged_ += 1.0;
+    std::ostringstream s;
+    s << "conjugate gradient not converged at step " << update->ntimestep << ": relative residual "
+      << res.relativeResidual << " > implicitTolerance " << options_.tolerance << " after "
+      << res.iterations << " iterations (implicitMaxIterations); raise implicitMaxIterations, "
+      << "loosen implicitTolerance, or shorten the time step";
+    if (options_.strict) {
+      s << " (implicitStrict off turns this error into a warning)";
+      fail(s.str().c_str());
+    }
+    if (comm->me == 0 && warningsPrinted_ < 10) {
+      if (++warningsPrinted_ == 10) s << "; further warnings suppressed, f_implicit[7] counts them";
+      error->warning(FLERR, (std::string(kCaller) + ": " + s.str()).c_str());
+    }
+  }
+
+  // v_{k+1} = v_k + dv, x_{k+1} = x_k + dt v_{k+1}
+  for (int i = 0; i < nlocal; ++i) {
+    for (int a = 0; a < 3; ++a) {
+      v[i][a] += solution_[i * nd + a];
+      x[i][a] += dt * v[i][a];
+    }
+    if (nd == 6) {
+      for (int a = 0; a < 3; ++a) omega[i][a] += solution_[i * nd + 3 + a];
+    } else {
+      // tangentialRotation off: the sintering law exerts no torque; any
+      // other torque is integrated explicitly, as fix nve/sphere would
+      const double dtI = dt / (kInertiaSphere * rmass[i] * radius[i] * radius[i]);
+      for (int a = 0; a < 3; ++a) omega[i][a] += dtI * torque[i][a];
+    }
+  }
+  // ghosts follow at once, so that output at the end of this step sees one
+  // consistent configuration
+  comm->forward_comm();
+
+  if (options_.adaptive) adaptTimestep(dt);
+}
+
+void FixSinterImplicit::adaptTimestep(double dtUsed) {
+  double** x = atom->x;
+  double** v = atom->v;
+  const int nlocal = atom->nlocal;
+  sinter::implicit::StepLimiter limiter;
+  const std::vector<sinter::implicit::ViscousContact>& contacts = network_.contacts();
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const sinter::implicit::ViscousContact& c = contacts[k];
+    const int i = c.i, j = c.j;
+    const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+    const double overlap = geometry_[k].radsum - std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);  // new
+    // d xi/dt = (v_i - v_j).n with n from i to j
+    double rate = 0.0;
+    for (int a = 0; a < 3; ++a) rate += (v[i][a] - v[j][a]) * c.n[a];
+    limiter.contact(overlap, geometry_[k].twoRStar, rate, options_);
+  }
+  const double skin = neighbor->skin;
+  for (int i = 0; i < nlocal; ++i)
+    limiter.displacement(std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]),
+                         skin, options_);
+  double local = limiter.limit(), global = local;
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MIN, world);
+  const double dtNew = sinter::implicit::nextTimestep(dtUsed, global, options_);
+  if (!(dtNew > 0.0) || !std::isfinite(dtNew)) {
+    std::ostringstream s;
+    s << "adaptive time step is " << dtNew << " at step " << update->ntimestep;
+    fail(s.str().c_str());
+  }
+  if (dtNew == update->dt) return;
+  update->update_time();  // physical time so far, with the old step
+  update->dt = dtNew;
+  if (force->pair) force->pair->reset_dt();
+  for (int i = 0; i < modify->nfix; ++i) modify->fix[i]->reset_dt();
+}
+
+// 2 / lambda_max(M^-1/2 C_ii M^-1/2) over all spheres, from the diagonal
+// blocks of the last solve: the step at which an explicit integrator with the
+// same masses would become unstable on the stiffest single sphere. It is an
+// upper bound of the true explicit limit (coupled modes are stiffer), so the
+// reported ratio dt / limit understates the implicit integrator's gain.
+double FixSinterImplicit::explicitLimitEstimate() {
+  const int nd = commDof_;
+  const int nOwned = network_.owned();
+  const std::size_t bs = static_cast<std::size_t>(nd) * nd;
+  double lambdaMax = 0.0;
+  if (lastDt_ > 0.0 && blocks_.size() == nOwned * bs && nOwned <= atom->nlocal) {
+    double* radius = atom->radius;
+    double* rmass = atom->rmass;
+    Eigen::MatrixXd S(nd, nd);
+    Eigen::VectorXd minv(nd);
+    for (int i = 0; i < nOwned; ++i) {
+      const double m = rmass[i];
+      const double I = kInertiaSphere * m * radius[i] * radius[i];
+      for (int a = 0; a < nd; ++a) minv[a] = 1.0 / std::sqrt(a < 3 ? m : I);
+      for (int a = 0; a < nd; ++a)
+        for (int b = 0; b < nd; ++b) {
+          double cab = blocks_[i * bs + a * nd + b];
+          if (a == b) cab -= (a < 3 ? m : I) / lastDt_;
+          S(a, b) = cab * minv[a] * minv[b];
+        }
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(S, Eigen::EigenvaluesOnly);
+      lambdaMax = std::max(lambdaMax, es.eigenvalues().maxCoeff());
+    }
+  }
+  double global = lambdaMax;
+  MPI_Allreduce(&lambdaMax, &global, 1, MPI_DOUBLE, MPI_MAX, world);
+  return global > 0.0 ? 2.0 / global : 0.0;
+}
+
+double FixSinterImplicit::compute_vector(int n) {
+  switch (n) {
+    case 0: return lastIterations_;
+    case 1: return lastResidual_;
+    case 2: return update->dt;
+    case 3: return update->atime + (update->ntimestep - update->atimestep) * update->dt;
+    case 4: return totalIterations_;
+    case 5: {
+      if (explicitRatioStep_ != update->ntimestep) {
+        const double limit = explicitLimitEstimate();
+        explicitRatio_ = limit > 0.0 ? lastDt_ / limit : 0.0;
+        explicitRatioStep_ = update->ntimestep;
+      }
+      return explicitRatio_;
+    }
+    case 6: return nonConverged_;
+    case 7: return contactsGlobal_;
+    case 8: return totalSteps_ + operatorApplications_;
+    case 9: return totalRejections_;
+  }
+  return 0.0;
+}
+
+void FixSinterImplicit::write_restart(FILE* fp) {
+  std::vector<double> state = {kStateMagic,
+                               update->atime + (update->ntimestep - update->atimestep) * update->dt,
+                               update->dt,
+                               static_cast<double>(update->ntimestep),
+                               totalIterations_,
+                               totalSolves_,
+                               nonConverged_,
+                               operatorApplications_,
+                               totalRejections_,
+                               totalSteps_};
+  const std::vector<double> opts = options_.toArray();
+  state.insert(state.end(), opts.begin(), opts.end());
+  if (comm->me == 0) {
+    const int size = static_cast<int>(state.size() * sizeof(double));
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(state.data(), sizeof(double), state.size(), fp);
+  }
+}
+
+bool FixSinterImplicit::stateOptions(const double* data, int n, ImplicitOptions& out) {
+  if (n < kStateHeader + ImplicitOptions::kArraySize || data[0] != kStateMagic) return false;
+  out = ImplicitOptions::fromArray(data + kStateHeader);
+  return true;
+}
+
+void FixSinterImplicit::restoreState(const double* data, int n) {
+  ImplicitOptions ignored;
+  if (!stateOptions(data, n, ignored)) {
+    if (comm->me == 0)
+      error->warning(FLERR, "pair gran model sintering implicit: the restart file's implicit "
+                            "state has an unknown layout; physical time starts from 0");
+    return;
+  }
+  // LIGGGHTS 3.8 restart files hold neither the time step nor the elapsed
+  // time; with an adaptive step both matter
+  update->atime = data[1];
+  update->atimestep = update->ntimestep;
+  if (options_.adaptive) update->dt = data[2];
+  totalIterations_ = data[4];
+  totalSolves_ = data[5];
+  nonConverged_ = data[6];
+  operatorApplications_ = data[7];
+  totalRejections_ = data[8];
+  totalSteps_ = data[9];
+}
+
+double FixSinterImplicit::memory_usage() {
+  double bytes = 0.0;
+  bytes += network_.contacts().capacity() * sizeof(sinter::implicit::ViscousContact);
+  bytes += geometry_.capacity() * sizeof(ContactGeometry);
+  bytes += (blocks_.capacity() + rhs_.capacity() + solution_.capacity() + extended_.capacity()) *
+           sizeof(double);
+  bytes += preconditioner_.bytes();
+  return bytes;
+}
+
+}  // namespace Sintering
+}  // namespace LIGGGHTS

@@ -1,0 +1,84 @@
+// The options of the implicit integrator (docs/implicit.md), as pair-style
+// keywords of `pair_style gran model sintering ...`. Pure C++: the LIGGGHTS
+// side registers them with its Settings and stores them in the restart file
+// through toArray()/fromArray().
+#pragma once
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace sinter {
+namespace implicit {
+
+struct ImplicitOptions {
+  bool enabled = false;              // implicit on|off
+  double tolerance = 1e-8;           // implicitTolerance: ||r|| <= tol ||b||
+  double maxIterations = 1000;       // implicitMaxIterations
+  double preconditioner = 2;         // implicitPreconditioner 0 none, 1 Jacobi, 2 block Jacobi
+  bool strict = true;                // implicitStrict on: non-convergence is an error
+  bool adaptive = false;             // implicitAdaptive on|off
+  double maxOverlapChange = 0.01;    // implicitMaxOverlapChange: |d xi| <= c max(xi, floor)
+  double overlapFloor = 1e-3;        // implicitOverlapFloor: floor = f * 2 R*
+  double maxGrowth = 1.5;            // implicitMaxGrowth: dt_new <= g dt_old
+  double minTimestep = 0.0;          // implicitMinTimestep [s], 0 = none
+  double maxTimestep = 0.0;          // implicitMaxTimestep [s], 0 = none
+  double maxDisplacement = 0.25;     // implicitMaxDisplacement: |v| dt <= d * skin
+
+  // Empty if admissible, else "implicitTolerance must be ..." etc.
+  std::string violation() const {
+    std::ostringstream s;
+    if (!(tolerance > 0.0 && tolerance < 1.0))
+      s << "implicitTolerance is " << tolerance << ", must be in (0, 1)";
+    else if (!(maxIterations >= 1.0 && maxIterations <= 1e8 &&
+               maxIterations == std::floor(maxIterations)))
+      s << "implicitMaxIterations is " << maxIterations << ", must be a whole number >= 1";
+    else if (!(preconditioner == 0 || preconditioner == 1 || preconditioner == 2))
+      s << "implicitPreconditioner is " << preconditioner
+        << ", must be 0 (none), 1 (Jacobi) or 2 (block Jacobi)";
+    else if (!(maxOverlapChange > 0.0 && maxOverlapChange <= 0.5))
+      s << "implicitMaxOverlapChange is " << maxOverlapChange << ", must be in (0, 0.5]";
+    else if (!(overlapFloor >= 0.0 && overlapFloor < 1.0))
+      s << "implicitOverlapFloor is " << overlapFloor << ", must be in [0, 1)";
+    else if (!(maxGrowth > 1.0 && std::isfinite(maxGrowth)))
+      s << "implicitMaxGrowth is " << maxGrowth << ", must be > 1";
+    else if (!(minTimestep >= 0.0 && std::isfinite(minTimestep)))
+      s << "implicitMinTimestep is " << minTimestep << ", must be >= 0";
+    else if (!(maxTimestep >= 0.0 && std::isfinite(maxTimestep)))
+      s << "implicitMaxTimestep is " << maxTimestep << ", must be >= 0 (0: no bound)";
+    else if (maxTimestep > 0.0 && minTimestep > maxTimestep)
+      s << "implicitMinTimestep " << minTimestep << " exceeds implicitMaxTimestep "
+        << maxTimestep;
+    else if (!(maxDisplacement > 0.0 && maxDisplacement <= 1.0))
+      s << "implicitMaxDisplacement is " << maxDisplacement
+        << ", must be in (0, 1] (a fraction of the neighbor skin)";
+    return s.str();
+  }
+
+  static constexpr int kArraySize = 12;
+  std::vector<double> toArray() const {
+    return {enabled ? 1.0 : 0.0, tolerance, maxIterations, preconditioner,
+            strict ? 1.0 : 0.0, adaptive ? 1.0 : 0.0, maxOverlapChange, overlapFloor,
+            maxGrowth, minTimestep, maxTimestep, maxDisplacement};
+  }
+  static ImplicitOptions fromArray(const double* a) {
+    ImplicitOptions o;
+    o.enabled = a[0] != 0.0;
+    o.tolerance = a[1];
+    o.maxIterations = a[2];
+    o.preconditioner = a[3];
+    o.strict = a[4] != 0.0;
+    o.adaptive = a[5] != 0.0;
+    o.maxOverlapChange = a[6];
+    o.overlapFloor = a[7];
+    o.maxGrowth = a[8];
+    o.minTimestep = a[9];
+    o.maxTimestep = a[10];
+    o.maxDisplacement = a[11];
+    return o;
+  }
+};
+
+}  // namespace implicit
+}  // namespace sinter
