@@ -33,7 +33,10 @@ endforeach()
 sinter_integration_test(NAME two_body.ni_ni_long SCRIPT test_two_body.py ARGS ni_ni_long
                         LABEL long TIMEOUT 300)
 # neck memory with a transiently decreasing overlap, against a Python replay
-sinter_integration_test(NAME neck_memory SCRIPT test_neck_memory.py LABEL quick TIMEOUT 120)
+foreach(case pair wall_plane wall_mesh)
+  sinter_integration_test(NAME neck_memory.${case} SCRIPT test_neck_memory.py ARGS ${case}
+                          LABEL quick TIMEOUT 120)
+endforeach()
 
 # 2. 1 vs 2 MPI ranks (read_data packing; drift across ranks and images)
 sinter_integration_test(NAME parallel SCRIPT test_parallel.py LABEL quick PROCESSORS 2

@@ -113,7 +113,8 @@ def run(input_text, directory, name, np_ranks=1, timeout=300, expect_failure=Fal
     # (no "-screen none": fix mesh/surface then writes to a NULL screen and crashes)
     t0 = time.time()
     proc = subprocess.run(cmd, cwd=directory, env=env, stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, universal_newlines=True)
+                          stderr=subprocess.STDOUT, universal_newlines=True,
+                          errors="replace")
     seconds = time.time() - t0
     log = ""
     if os.path.exists(logfile):

@@ -76,8 +76,24 @@ class Packing:
             f.write("\n".join(lines) + "\n")
 
 
+_CACHE = {}
+
+
 def generate(n_ni, n_al, r_ni, r_al, phi, aspect=(2.0, 1.0, 1.0), periodic=(True,) * 3,
              max_overlap=0.03, seed=1, density=(8900.0, 3950.0)):
+    """generate_new(), memoised within one process (returns a fresh copy)."""
+    key = (n_ni, n_al, r_ni, r_al, phi, tuple(aspect), tuple(periodic), max_overlap, seed,
+           tuple(density))
+    if key not in _CACHE:
+        _CACHE[key] = generate_new(*key)
+    p = _CACHE[key]
+    q = Packing(p.x.copy(), p.radius.copy(), p.types.copy(), p.density.copy(), p.box.copy(),
+                p.periodic.copy())
+    return q
+
+
+def generate_new(n_ni, n_al, r_ni, r_al, phi, aspect=(2.0, 1.0, 1.0), periodic=(True,) * 3,
+                 max_overlap=0.03, seed=1, density=(8900.0, 3950.0)):
     """A packing of n_ni Ni (type 1) and n_al Al2O3 (type 2) spheres.
 
     The box has the given aspect ratios and packing fraction phi (counting

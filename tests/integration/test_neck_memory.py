@@ -1,6 +1,10 @@
 """Neck memory of a two-body contact whose overlap first decreases.
 
-Two Ni spheres (r = 1 um, overlap h0 = 0.02 r, directDiffusion on) start
+usage: test_neck_memory.py [pair] [wall_plane] [wall_mesh]   (default: all three)
+
+Two Ni spheres (r = 1 um, overlap h0 = 0.02 r, directDiffusion on) - or one
+on a primitive plane / a mesh plane (Ni-Ni law, R* = r; the wall history is
+read from the fix's per-atom history_<wall id> resp. compute wall/gran/local) - start
 moving apart at 0.25 h0/tau0 (tau0 = S m_eff/eta_n(h0)): the dashpot stops
 them after the overlap has dropped by a quarter (memory on) to a third (off),
 then sintering pulls them together again. (At 0.4 h0/tau0 the neck without
@@ -19,6 +23,7 @@ on the stored neck must exceed 4 R* h by > 20 % at the dip.
 """
 
 import math
+import sys
 
 import numpy as np
 
@@ -41,25 +46,19 @@ boundary        f f f
 newton          off
 communicate     single vel yes
 units           si
-region          box block -3e-6 5e-6 -3e-6 3e-6 -3e-6 3e-6 units box
+region          box block @box units box
 create_box      2 box
 neighbor        1e-7 bin
 neigh_modify    delay 0
 @properties
-pair_style      gran model sintering tangential sintering directDiffusion on neckMemory @mem
+pair_style      gran model sintering tangential sintering @keywords
 pair_coeff      * *
-create_atoms    1 single 0.0 0.0 0.0 units box
-create_atoms    1 single @x2 0.0 0.0 units box
-set             atom * diameter @d density @rho
-set             atom 1 vx @v1
-set             atom 2 vx @v2
+@atoms
 fix             integ all nve/sphere
 timestep        @dt
-compute         pgl all pair/gran/local id history delta
-dump            dl all local @every contacts.dump c_pgl[1] c_pgl[2] c_pgl[3] c_pgl[4] c_pgl[5]
-dump_modify     dl format "%.17g %.17g %.17g %.17g %.17g"
+@local
 variable        s equal step
-variable        h equal @rsum-(x[2]-x[1])
+variable        h equal @h_expr
 thermo          @nsteps
 fix             out all print 1 "${s} ${h}" file h.txt screen no title "# step h"
 run             @nfirst
@@ -69,7 +68,52 @@ run             @nrest
 """
 
 
-def read_necks(path):
+PAIR_ATOMS = """\
+create_atoms    1 single 0.0 0.0 0.0 units box
+create_atoms    1 single @x2 0.0 0.0 units box
+set             atom * diameter @d density @rho
+set             atom 1 vx @v1
+set             atom 2 vx @v2"""
+
+WALL_ATOMS = """\
+@wall
+create_atoms    1 single @xs @ys @z1 units box
+set             atom * diameter @d density @rho
+set             atom 1 vz @v1"""
+
+STL = """solid plane
+facet normal 0 0 1
+ outer loop
+  vertex {m} {m} 0
+  vertex {p} {m} 0
+  vertex {p} {p} 0
+ endloop
+endfacet
+facet normal 0 0 1
+ outer loop
+  vertex {m} {m} 0
+  vertex {p} {p} 0
+  vertex {m} {p} 0
+ endloop
+endfacet
+endsolid plane
+"""
+
+PAIR_LOCAL = """\
+compute         pgl all pair/gran/local id history delta
+dump            dl all local @every contacts.dump c_pgl[1] c_pgl[2] c_pgl[3] c_pgl[4] c_pgl[5]
+dump_modify     dl format "%.17g %.17g %.17g %.17g %.17g"
+"""
+
+# mesh walls: compute wall/gran/local (mesh id, triangle id, atom id, history, overlap)
+WALL_LOCAL = """\
+compute         wgl all wall/gran/local id history delta
+dump            dl all local @every contacts.dump c_wgl[1] c_wgl[2] c_wgl[3] c_wgl[4] c_wgl[5]
+dump_modify     dl format "%.17g %.17g %.17g %.17g %.17g"
+"""
+
+
+def read_necks(path, column):
     """{step: stored a^2} of the one contact (0 if none dumped)."""
     out = {}
     lines = open(path).read().splitlines()
@@ -77,20 +121,50 @@ def read_necks(path):
     while k < len(lines):
         if lines[k].startswith("ITEM: TIMESTEP"):
             step, n = int(lines[k + 1]), int(lines[k + 3])
-            out[step] = float(lines[k + 9].split()[3]) if n else 0.0
+            out[step] = float(lines[k + 9].split()[column]) if n else 0.0
             k += 9 + n
         else:
             k += 1
     return out
 
 
-def main():
-    checks = lr.Checks("neck memory")
+def geometry(case, directory, S, u0, keywords):
+    """Template values for 'pair', 'wall_plane' or 'wall_mesh'; (values, R*, m_eff, column)."""
+    m = lr.sphere_mass(R, mat.DENSITY[1])
+    v = dict(d=lr.fmt(2 * R), rho=lr.fmt(S * mat.DENSITY[1]))
+    if case == "pair":
+        v.update(box="-3e-6 5e-6 -3e-6 3e-6 -3e-6 3e-6", local=PAIR_LOCAL,
+                 h_expr="%s-(x[2]-x[1])" % lr.fmt(2 * R),
+                 atoms=lr.render(PAIR_ATOMS, x2=lr.fmt(2 * R - H0), d=v["d"], rho=v["rho"],
+                                 v1=lr.fmt(-0.5 * u0), v2=lr.fmt(0.5 * u0)))
+        return v, R / 2, m / 2, 3
+    # sphere above the wall z = 0, moving up (away) at u0
+    wall = "fix wall all wall/gran model sintering tangential sintering "
+    if case == "wall_plane":
+        wall += "primitive type 1 zplane 0.0 " + keywords
+        v.update(box="-3e-6 3e-6 -3e-6 3e-6 -1e-6 5e-6",
+                 local="dump            dl all custom @every contacts.dump id f_history_wall[1]\n"
+                       'dump_modify     dl format "%d %.17g"')
+        xs, ys, column = 0.0, 0.0, 1
+    else:
+        with open(directory + "/plane.stl", "w") as f:
+            f.write(STL.format(m=lr.fmt(-60 * R), p=lr.fmt(60 * R)))
+        wall = "fix cad all mesh/surface file plane.stl type 1\n" + wall
+        wall += "mesh n_meshes 1 meshes cad " + keywords
+        v.update(box="-70e-6 70e-6 -70e-6 70e-6 -1e-6 5e-6", local=WALL_LOCAL)
+        xs, ys, column = 3 * R, -2 * R, 3
+    v.update(h_expr="%s-z[1]" % lr.fmt(R),
+             atoms=lr.render(WALL_ATOMS, wall=wall, xs=lr.fmt(xs), ys=lr.fmt(ys),
+                             z1=lr.fmt(R - H0), d=v["d"], rho=v["rho"], v1=lr.fmt(u0)))
+    return v, R, m, column
+
+
+def run_case(checks, case):
     delta = mat.direct_delta_matrix()
     D = delta[0][0]
     gamma = mat.GAMMA[0][0]
-    rs = R / 2
-    m_eff = lr.sphere_mass(R, mat.DENSITY[1]) / 2
+    rs = R / 2 if case == "pair" else R
+    m_eff = lr.sphere_mass(R, mat.DENSITY[1]) / (2 if case == "pair" else 1)
     t_end = 7.0 * H0 ** 3 * 8.0 * rs / (27.0 * gamma * D)   # closed form to 2 h0
     ch = sinter_timestep.choose(m_eff, rs, gamma, lambda t: D + 0 * np.asarray(t), H0, t_end,
                                 inertial_number=2e-4, safety=0.5)
@@ -98,21 +172,22 @@ def main():
     n_rest = EVERY * int(math.ceil((ch["n_steps"] - N_FIRST) / EVERY))
     n_steps = N_FIRST + n_rest
     u0 = KICK * H0 / ch["tau0"]    # separating
-    print("  S=%.4g dt=%.4g s steps=%d tau0=%.3g s separating speed %.3g m/s"
-          % (S, dt, n_steps, ch["tau0"], u0))
+    print("  %s: S=%.4g dt=%.4g s steps=%d tau0=%.3g s separating speed %.3g m/s"
+          % (case, S, dt, n_steps, ch["tau0"], u0))
     results = {}
     for mem in (True, False):
-        name = "memory_" + ("on" if mem else "off")
+        name = "%s_memory_%s" % (case, "on" if mem else "off")
         directory = lr.workdir("neck_" + name)
+        keywords = "directDiffusion on neckMemory " + ("on" if mem else "off")
+        values, rs_, m_, column = geometry(case, directory, S, u0, keywords)
+        values["local"] = lr.render(values["local"], every=EVERY)
         text = lr.render(TEMPLATE, name=name, properties=mat.property_lines("direct", delta=delta),
-                         mem="on" if mem else "off", x2=lr.fmt(2 * R - H0), d=lr.fmt(2 * R),
-                         rho=lr.fmt(S * mat.DENSITY[1]), v1=lr.fmt(-0.5 * u0),
-                         v2=lr.fmt(0.5 * u0), dt=lr.fmt(dt), every=EVERY, nsteps=n_steps,
-                         nfirst=N_FIRST, nrest=n_rest, rsum=lr.fmt(2 * R))
+                         keywords=keywords, dt=lr.fmt(dt), every=EVERY, nsteps=n_steps,
+                         nfirst=N_FIRST, nrest=n_rest, **values)
         res = lr.run(text, directory, name, timeout=120)
         data = lr.read_table(res.path("h.txt"))
         steps, h = data[:, 0].astype(int), data[:, 1]
-        necks = read_necks(res.path("contacts.dump"))
+        necks = read_necks(res.path("contacts.dump"), column)
         n_py, h_py, a2_py = sinter_timestep.simulate_discrete(
             m_eff, rs, gamma, lambda t: D + 0 * np.asarray(t), H0, S, dt, n_steps, every=EVERY,
             setups=(N_FIRST,), dense_until=N_FIRST, u_init=-u0, neck_memory=mem,
@@ -123,9 +198,10 @@ def main():
         checks.below(dh, REPLAY_TOL, name + ": h(t) vs the Python replay of the law")
         ns = np.array(sorted(k for k in necks if k > 0))
         a2 = np.array([necks[k] for k in ns])
-        a2_ref = np.interp(ns, n_py, a2_py)  # dumps fall on replayed steps
+        checks.check(len(ns) > 10 and set(ns) <= set(n_py.tolist()),
+                     name + ": neck dumps on replayed steps")
+        a2_ref = np.interp(ns, n_py, a2_py)
         if mem:
-            checks.check(set(ns) <= set(n_py.tolist()), name + ": neck dumps on replayed steps")
             da = np.max(np.abs(a2 / a2_ref - 1.0))
             checks.below(da, REPLAY_TOL, name + ": stored a_max^2 vs the replay")
             kmin = int(np.argmin(h))
@@ -137,12 +213,19 @@ def main():
             da = 0.0
         checks.below(h.min() / H0, 0.8, name + ": the overlap dropped first (h_min/h0)")
         checks.above(h[-1] / H0, 1.5, name + ": and then sintering took over (h_end/h0)")
-        results[mem] = (steps, h)
+        results[mem] = h
         print("  RESULT neck_memory %s vs_replay h=%.3e a2=%.3e h_min/h0=%.3f run=%.1fs"
               % (name, dh, da, h.min() / H0, res.seconds))
-    (s1, h1), (s2, h2) = results[True], results[False]
-    diff = np.max(np.abs(h1 / h2 - 1.0))
-    checks.above(diff, 1e3 * REPLAY_TOL, "memory on and off give different h(t) (max relative)")
+    diff = np.max(np.abs(results[True] / results[False] - 1.0))
+    checks.above(diff, 1e3 * REPLAY_TOL, case + ": memory on and off give different h(t) "
+                 "(max relative)")
+
+
+def main():
+    cases = sys.argv[1:] or ["pair", "wall_plane", "wall_mesh"]
+    checks = lr.Checks("neck memory: " + " ".join(cases))
+    for case in cases:
+        run_case(checks, case)
     checks.finish()
 
 
