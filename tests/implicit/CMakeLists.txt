@@ -1,0 +1,35 @@
+# Tests of the implicit integrator (plugin/implicit, docs/implicit.md).
+#   unit (quick): the pure C++ parts, no LIGGGHTS, no MPI
+#   integration: LIGGGHTS runs through the launcher (and LD_PRELOAD), quick or long
+include(GoogleTest)
+
+add_executable(sinter_implicit_unit_tests
+  test_pcg.cpp
+  test_viscous_network.cpp
+  test_step_control.cpp
+  test_two_sphere_scheme.cpp)
+target_link_libraries(sinter_implicit_unit_tests PRIVATE sinter_implicit_core GTest::gtest_main)
+target_compile_options(sinter_implicit_unit_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(sinter_implicit_unit_tests
+  DISCOVERY_TIMEOUT 60
+  TEST_PREFIX "implicit."
+  PROPERTIES LABELS "quick;unit;implicit")
+
+set(_implicit_env
+  "SINTER_LAUNCHER=${SINTER_LAUNCHER}"
+  "SINTER_PLUGIN=${SINTER_PLUGIN}"
+  "SINTER_WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/work"
+  "OMPI_ALLOW_RUN_AS_ROOT=1"
+  "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# name, script, label, timeout [s], extra arguments
+function(sinter_implicit_test name script label timeout)
+  add_test(NAME implicit.${name}
+           COMMAND ${SINTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
+  set_tests_properties(implicit.${name} PROPERTIES
+    LABELS "${label};implicit"
+    TIMEOUT ${timeout}
+    ENVIRONMENT "${_implicit_env}")
+endfunction()
+
+# (integration cases are added below as their scripts land)

@@ -1,0 +1,107 @@
+// Step control (adaptive_step.h) and the options (implicit_options.h).
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "adaptive_step.h"
+#include "implicit_options.h"
+
+namespace {
+
+using sinter::implicit::ImplicitOptions;
+using sinter::implicit::nextTimestep;
+using sinter::implicit::StepLimiter;
+
+TEST(StepLimiter, RelativeOverlapChange) {
+  ImplicitOptions o;
+  o.maxOverlapChange = 0.01;
+  o.overlapFloor = 1e-3;
+  StepLimiter l;
+  l.contact(1e-8, 1e-6, 2e-9, o);  // 1 % of 1e-8 m at 2e-9 m/s: 0.05 s
+  EXPECT_DOUBLE_EQ(l.limit(), 0.01 * 1e-8 / 2e-9);
+  l.contact(1e-8, 1e-6, -4e-9, o);  // separating counts as well
+  EXPECT_DOUBLE_EQ(l.limit(), 0.01 * 1e-8 / 4e-9);
+  l.contact(1e-8, 1e-6, 0.0, o);  // at rest: no bound
+  EXPECT_DOUBLE_EQ(l.limit(), 0.01 * 1e-8 / 4e-9);
+}
+
+TEST(StepLimiter, FloorForNewContacts) {
+  ImplicitOptions o;
+  o.maxOverlapChange = 0.01;
+  o.overlapFloor = 1e-2;
+  StepLimiter l;
+  l.contact(1e-15, 1e-6, 1e-6, o);  // a contact that has just formed
+  EXPECT_DOUBLE_EQ(l.limit(), 0.01 * (1e-2 * 1e-6) / 1e-6);
+}
+
+TEST(StepLimiter, Displacement) {
+  ImplicitOptions o;
+  o.maxDisplacement = 0.25;
+  StepLimiter l;
+  l.displacement(1e-3, 1e-7, o);
+  EXPECT_DOUBLE_EQ(l.limit(), 0.25 * 1e-7 / 1e-3);
+}
+
+TEST(NextTimestep, GrowthAndBounds) {
+  ImplicitOptions o;
+  o.maxGrowth = 1.5;
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_DOUBLE_EQ(nextTimestep(1.0, inf, o), 1.5);
+  EXPECT_DOUBLE_EQ(nextTimestep(1.0, 0.2, o), 0.2);
+  o.maxTimestep = 1.2;
+  EXPECT_DOUBLE_EQ(nextTimestep(1.0, inf, o), 1.2);
+  o.minTimestep = 0.5;
+  EXPECT_DOUBLE_EQ(nextTimestep(1.0, 0.2, o), 0.5);
+}
+
+TEST(Options, DefaultsAreAdmissible) { EXPECT_EQ(ImplicitOptions().violation(), ""); }
+
+TEST(Options, ViolationsNameTheKeyword) {
+  struct Case {
+    void (*set)(ImplicitOptions&);
+    const char* keyword;
+  } cases[] = {
+      {[](ImplicitOptions& o) { o.tolerance = 0.0; }, "implicitTolerance"},
+      {[](ImplicitOptions& o) { o.tolerance = 2.0; }, "implicitTolerance"},
+      {[](ImplicitOptions& o) { o.maxIterations = 0.5; }, "implicitMaxIterations"},
+      {[](ImplicitOptions& o) { o.maxIterations = 10.5; }, "implicitMaxIterations"},
+      {[](ImplicitOptions& o) { o.preconditioner = 3; }, "implicitPreconditioner"},
+      {[](ImplicitOptions& o) { o.maxOverlapChange = 0.0; }, "implicitMaxOverlapChange"},
+      {[](ImplicitOptions& o) { o.overlapFloor = -1.0; }, "implicitOverlapFloor"},
+      {[](ImplicitOptions& o) { o.maxGrowth = 1.0; }, "implicitMaxGrowth"},
+      {[](ImplicitOptions& o) { o.minTimestep = -1.0; }, "implicitMinTimestep"},
+      {[](ImplicitOptions& o) { o.maxTimestep = std::nan(""); }, "implicitMaxTimestep"},
+      {[](ImplicitOptions& o) { o.minTimestep = 2.0; o.maxTimestep = 1.0; }, "implicitMinTimestep"},
+      {[](ImplicitOptions& o) { o.maxDisplacement = 0.0; }, "implicitMaxDisplacement"},
+  };
+  for (const Case& c : cases) {
+    ImplicitOptions o;
+    c.set(o);
+    const std::string why = o.violation();
+    EXPECT_NE(why.find(c.keyword), std::string::npos) << why;
+  }
+}
+
+TEST(Options, RoundTripThroughTheRestartArray) {
+  ImplicitOptions o;
+  o.enabled = true;
+  o.tolerance = 3e-9;
+  o.maxIterations = 77;
+  o.preconditioner = 1;
+  o.strict = false;
+  o.adaptive = true;
+  o.maxOverlapChange = 0.02;
+  o.overlapFloor = 0.005;
+  o.maxGrowth = 1.3;
+  o.minTimestep = 1e-9;
+  o.maxTimestep = 10.0;
+  o.maxDisplacement = 0.1;
+  const std::vector<double> a = o.toArray();
+  ASSERT_EQ(a.size(), static_cast<std::size_t>(ImplicitOptions::kArraySize));
+  const ImplicitOptions b = ImplicitOptions::fromArray(a.data());
+  EXPECT_EQ(b.toArray(), a);
+}
+
+}  // namespace

@@ -1,0 +1,247 @@
+// The contact operator of plugin/implicit/viscous_network.h against the law
+// core: for every contact, -A_c u must be exactly the dashpot forces and
+// torques of sinter::pairForces (surface energy 0, so only the viscous part
+// is left), with and without rotation. A must be symmetric, positive
+// semi-definite, blind to rigid motion, and the same whether the spheres
+// live on one rank or on two (owned rows plus ghost copies).
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include "sintering_pair_forces.h"
+#include "viscous_network.h"
+
+namespace {
+
+using Eigen::Vector3d;
+using sinter::implicit::ViscousContact;
+using sinter::implicit::ViscousNetwork;
+
+sinter::PairLaw viscousOnlyLaw() {
+  sinter::PairLaw law;
+  law.surfaceEnergy = 0.0;  // no driving force: pairForces is the dashpot alone
+  law.diffusionParameter = 1e-30;
+  law.viscosityRatio = 0.01;
+  return law;
+}
+
+Vector3d randomVector(std::mt19937& gen, double scale) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  return scale * Vector3d(u(gen), u(gen), u(gen));
+}
+
+// The contact of two spheres as the LIGGGHTS fix builds it.
+ViscousContact contactOf(const sinter::Sphere& si, const sinter::Sphere& sj,
+                         const sinter::PairLaw& law, int i, int j) {
+  const Vector3d d = sj.x - si.x;
+  const double dist = d.norm();
+  const double overlap = si.radius + sj.radius - dist;
+  const double rStar = sinter::effectiveRadius(si.radius, sj.radius);
+  const sinter::NormalContact c =
+      sinter::evaluateNormal(law, rStar, overlap, 0.0, 0.0, sinter::LawOptions{});
+  ViscousContact vc;
+  vc.i = i;
+  vc.j = j;
+  vc.jOwned = true;
+  for (int k = 0; k < 3; ++k) vc.n[k] = d[k] / dist;
+  vc.etaN = c.normalViscosity;
+  vc.etaT = c.tangentialViscosity;
+  vc.ci = si.radius - 0.5 * overlap;
+  vc.cj = sj.radius - 0.5 * overlap;
+  return vc;
+}
+
+class ContactMatchesLaw : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ContactMatchesLaw, ForcesAndTorquesOfTheDashpots) {
+  const bool rotation = GetParam();
+  const int nd = rotation ? 6 : 3;
+  std::mt19937 gen(42);
+  const sinter::PairLaw law = viscousOnlyLaw();
+  for (int trial = 0; trial < 20; ++trial) {
+    sinter::Sphere si, sj;
+    si.radius = 1e-6;
+    sj.radius = 0.8e-6;
+    Vector3d n = randomVector(gen, 1.0).normalized();
+    const double overlap = 0.02e-6 * (1 + trial);
+    si.x = randomVector(gen, 1e-6);
+    sj.x = si.x + (si.radius + sj.radius - overlap) * n;
+    si.v = randomVector(gen, 1e-3);
+    sj.v = randomVector(gen, 1e-3);
+    si.omega = randomVector(gen, 1e3);
+    sj.omega = randomVector(gen, 1e3);
+    const sinter::PairForces pf =
+        sinter::pairForces(si, sj, law, 0.0, sinter::LawOptions{}, rotation);
+    ASSERT_TRUE(pf.inContact);
+
+    const ViscousContact vc = contactOf(si, sj, law, 0, 1);
+    std::vector<double> u(2 * nd, 0.0), yi(nd, 0.0), yj(nd, 0.0);
+    for (int k = 0; k < 3; ++k) {
+      u[k] = si.v[k];
+      u[nd + k] = sj.v[k];
+      if (rotation) {
+        u[3 + k] = si.omega[k];
+        u[nd + 3 + k] = sj.omega[k];
+      }
+    }
+    sinter::implicit::applyContact(vc, nd, &u[0], &u[nd], yi.data(), yj.data());
+    const double fScale = pf.forceOnI.norm();
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(-yi[k], pf.forceOnI[k], 1e-12 * fScale);
+      EXPECT_NEAR(-yj[k], -pf.forceOnI[k], 1e-12 * fScale);
+    }
+    if (rotation) {
+      const double tScale = pf.torqueOnI.norm() + pf.torqueOnJ.norm();
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(-yi[3 + k], pf.torqueOnI[k], 1e-12 * tScale);
+        EXPECT_NEAR(-yj[3 + k], pf.torqueOnJ[k], 1e-12 * tScale);
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(RotationOffOn, ContactMatchesLaw, ::testing::Values(false, true));
+
+// A little network: five spheres, six contacts, random geometry.
+struct Fixture {
+  std::vector<sinter::Sphere> s;
+  std::vector<std::pair<int, int>> pairs = {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {0, 2}, {1, 3}};
+  explicit Fixture(unsigned seed) {
+    std::mt19937 gen(seed);
+    s.resize(5);
+    s[0].radius = 1e-6;
+    s[0].x = Vector3d::Zero();
+    for (int k = 1; k < 5; ++k) {
+      s[k].radius = 1e-6 * (0.8 + 0.05 * k);
+      // place near the previous one, touching
+      const Vector3d n = randomVector(gen, 1.0).normalized();
+      s[k].x = s[k - 1].x + (s[k - 1].radius + s[k].radius - 0.03e-6) * n;
+    }
+  }
+  ViscousNetwork network(int nd, double massOverDt) const {
+    ViscousNetwork net;
+    net.reset(5, 5, nd);
+    for (int k = 0; k < 5; ++k) net.setInertia(k, massOverDt * (1 + k), 0.1 * massOverDt);
+    for (auto& p : pairs) net.addContact(contactOf(s[p.first], s[p.second], viscousOnlyLaw(), p.first, p.second));
+    return net;
+  }
+};
+
+Eigen::MatrixXd dense(const ViscousNetwork& net) {
+  const int n = net.owned() * net.ndof();
+  Eigen::MatrixXd a(n, n);
+  std::vector<double> e(n), y(n);
+  for (int c = 0; c < n; ++c) {
+    for (int k = 0; k < n; ++k) e[k] = k == c ? 1.0 : 0.0;
+    net.apply(e.data(), y.data());
+    for (int r = 0; r < n; ++r) a(r, c) = y[r];
+  }
+  return a;
+}
+
+TEST(ViscousNetwork, SymmetricPositiveSemiDefiniteWithRigidNullSpace) {
+  for (int nd : {3, 6}) {
+    Fixture fx(7);
+    const ViscousNetwork net = fx.network(nd, 0.0);
+    const Eigen::MatrixXd a = dense(net);
+    EXPECT_LE((a - a.transpose()).norm(), 1e-12 * a.norm()) << "ndof " << nd;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(a);
+    EXPECT_GE(es.eigenvalues().minCoeff(), -1e-10 * es.eigenvalues().maxCoeff());
+    // rigid translation
+    Eigen::VectorXd t = Eigen::VectorXd::Zero(5 * nd);
+    for (int k = 0; k < 5; ++k) t.segment<3>(k * nd) = Vector3d(0.3, -1.0, 2.0);
+    EXPECT_LE((a * t).norm(), 1e-12 * a.norm() * t.norm());
+    if (nd == 6) {
+      // rigid rotation: v_k = w x x_k, omega_k = w
+      const Vector3d w(0.5, 1.0, -0.7);
+      Eigen::VectorXd r(5 * nd);
+      for (int k = 0; k < 5; ++k) {
+        r.segment<3>(k * nd) = w.cross(fx.s[k].x);
+        r.segment<3>(k * nd + 3) = w;
+      }
+      EXPECT_LE((a * r).norm(), 1e-9 * a.norm() * r.norm());
+    }
+  }
+}
+
+TEST(ViscousNetwork, InertiaOnTheDiagonalAndBlocksMatchTheOperator) {
+  for (int nd : {3, 6}) {
+    Fixture fx(8);
+    const ViscousNetwork net = fx.network(nd, 2.5);
+    const Eigen::MatrixXd a = dense(net);
+    const Eigen::MatrixXd c = dense(fx.network(nd, 0.0));
+    for (int k = 0; k < 5; ++k)
+      for (int q = 0; q < nd; ++q) {
+        const double m = q < 3 ? 2.5 * (1 + k) : 0.25;
+        EXPECT_NEAR(a(k * nd + q, k * nd + q) - c(k * nd + q, k * nd + q), m, 1e-12 * a.norm());
+      }
+    std::vector<double> blocks;
+    net.diagonalBlocks(blocks);
+    ASSERT_EQ(blocks.size(), static_cast<std::size_t>(5 * nd * nd));
+    for (int k = 0; k < 5; ++k)
+      for (int p = 0; p < nd; ++p)
+        for (int q = 0; q < nd; ++q)
+          EXPECT_NEAR(blocks[k * nd * nd + p * nd + q], a(k * nd + p, k * nd + q), 1e-12 * a.norm());
+  }
+}
+
+// The same product with the spheres split over two "ranks": each owns its
+// rows and holds ghost copies of the other's spheres; a contact across the
+// split is listed on both ranks, each adding only its own row (newton off).
+TEST(ViscousNetwork, TwoRanksWithGhostsGiveTheSameProduct) {
+  for (int nd : {3, 6}) {
+    Fixture fx(9);
+    const ViscousNetwork whole = fx.network(nd, 1.0);
+    std::mt19937 gen(3);
+    std::vector<double> p(5 * nd), yWhole(5 * nd);
+    for (double& x : p) x = std::uniform_real_distribution<double>(-1, 1)(gen);
+    whole.apply(p.data(), yWhole.data());
+
+    const std::vector<int> rankOf = {0, 0, 1, 1, 0};
+    std::vector<double> yCombined(5 * nd, 0.0);
+    for (int rank = 0; rank < 2; ++rank) {
+      // local numbering: owned first, then ghosts
+      std::vector<int> local(5, -1), global;
+      for (int k = 0; k < 5; ++k)
+        if (rankOf[k] == rank) {
+          local[k] = static_cast<int>(global.size());
+          global.push_back(k);
+        }
+      const int nOwned = static_cast<int>(global.size());
+      for (int k = 0; k < 5; ++k)
+        if (rankOf[k] != rank) {
+          local[k] = static_cast<int>(global.size());
+          global.push_back(k);
+        }
+      ViscousNetwork net;
+      net.reset(nOwned, 5, nd);
+      for (int l = 0; l < nOwned; ++l) net.setInertia(l, 1.0 * (1 + global[l]), 0.1);
+      for (auto& pr : fx.pairs) {
+        for (int side = 0; side < 2; ++side) {
+          const int gi = side == 0 ? pr.first : pr.second;
+          const int gj = side == 0 ? pr.second : pr.first;
+          if (rankOf[gi] != rank) continue;
+          // both owned: listed once (from the lower index); else from the owned side
+          if (rankOf[gj] == rank && side == 1) continue;
+          ViscousContact c = contactOf(fx.s[gi], fx.s[gj], viscousOnlyLaw(), local[gi], local[gj]);
+          c.jOwned = rankOf[gj] == rank;
+          net.addContact(c);
+        }
+      }
+      std::vector<double> pl(5 * nd), yl(nOwned * nd);
+      for (int l = 0; l < 5; ++l)
+        for (int q = 0; q < nd; ++q) pl[l * nd + q] = p[global[l] * nd + q];
+      net.apply(pl.data(), yl.data());
+      for (int l = 0; l < nOwned; ++l)
+        for (int q = 0; q < nd; ++q) yCombined[global[l] * nd + q] = yl[l * nd + q];
+    }
+    double scale = 0;
+    for (double y : yWhole) scale = std::max(scale, std::fabs(y));
+    for (int k = 0; k < 5 * nd; ++k) EXPECT_NEAR(yCombined[k], yWhole[k], 1e-13 * scale);
+  }
+}
+
+}  // namespace
