@@ -160,21 +160,48 @@ def error_scaling(ctx):
         rows.append(within(group, case, "|max error - model max|, N_I=1e-3 c=%.2f" % c,
                            "model %.3e" % mm, "%.3e" % em, abs(em - mm), 0.05 * n_i))
     if not ctx.quick:
-        # beyond the explicit stability limit c = 2 the run must blow up
-        c = 2.2
-        cols, stages, summ, case = one(tb, 1e-3, c, expect_failure=True)
-        if cols is None:  # LIGGGHTS stopped (atoms lost): unstable
-            bad, em = True, float("nan")
-        else:
-            sel = cols["t"] > 0
-            e = cols["h"][sel] / tb.contact.h_closed(cols["t"][sel], tb.h0) - 1.0
-            bad = (not np.all(np.isfinite(e))) or np.max(np.abs(e)) > 0.1
-            em = float(np.nanmax(np.abs(e)))
-        rows.append(Row(group, "%s_c2.20" % tb.name, "dt = 2.2 tau_v is unstable",
-                        "explicit limit dt < 2 S m_eff/eta_n", "max error %.3g" % em,
-                        None, None, status="pass" if bad else "fail"))
+        # the stability limit: one fixed S and dt = c tau_v(h0) for 400 steps
+        # (in the staged runs c only reaches its value at the end of a stage);
+        # the velocity recursion v <- (1 - c) v + c u amplifies by |1 - c|
+        for c in (1.9, 2.2):
+            rows.append(_stability_row(ctx, group, tbs[0], c))
     ctx.data[group] = points
     return rows
+
+
+def _stability_row(ctx, group, tb, c, n_i=1e-5, steps=400):
+    # N_I small: h (hence tau_v) changes by only ~0.3 % in the 400 steps
+    con = tb.contact
+    s = sinter_timestep_scaling(con, tb.h0, n_i)
+    dt = c * con.relaxation_time(tb.h0, s)
+    stage = [dict(t_start=0.0, t_end=steps * dt, h_start=tb.h0, h_end=tb.h0, S=s, dt=dt,
+                  steps=steps, every=4, N_I=n_i)]
+    case = "%s_fixed_c%.2f" % (tb.name, c)
+    cols, seconds = lmp.run_case("%s_%s" % (group, case), tb.bodies(), stage, tb.outputs(),
+                                 ctx.work, expect_failure=True, **tb.run_kwargs())
+    if cols is None:
+        em, msg = float("inf"), "LIGGGHTS stopped (atoms lost)"
+    else:
+        sel = cols["t"] > 0
+        e = cols["h"][sel] / con.h_closed(cols["t"][sel], tb.h0) - 1.0
+        em = float(np.max(np.abs(e))) if np.all(np.isfinite(e)) else float("inf")
+        msg = "max error %.3g" % em
+    unstable = not em < 0.1
+    expect_unstable = c > 2.0
+    ok = unstable == expect_unstable
+    return Row(group, case, "fixed dt = %.1f tau_v(h0), %d steps: %s" % (
+        c, steps, "diverges" if expect_unstable else "stays accurate"),
+        "explicit limit dt < 2 S m_eff/eta_n", msg, None, None,
+        status="pass" if ok else "fail")
+
+
+def sinter_timestep_scaling(contact, h0, n_i):
+    """S giving the inertia number n_i at h0 (sinter_timestep.choose over a
+    vanishing interval)."""
+    import sinter_timestep
+    return sinter_timestep.choose(contact.m_eff, contact.r_star, contact.gamma,
+                                  lambda t: contact.delta, h0, 1e-6 * contact.t_ref(h0),
+                                  n_i)["S"]
 
 
 # ------------------------------------------------------------ item 2 ---
@@ -448,8 +475,11 @@ def _mixed_cluster(ctx, group, rotation, data):
     for k, (i, j) in enumerate(pairs):
         d = np.linalg.norm(x[-1, j] - x[-1, i])
         growth.append((radii[i] + radii[j] - d) / h0s[k])
+    # positions near 1e-6 m carry an ulp of 2e-22 m: the rounding of x += v dt
+    # over ~1e6 steps moves the centre by ~1e-19 m = 2e-13 r_min
     rows = [within(group, case, "centre-of-mass drift / r_min (8 spheres, Ni+Al2O3, 2 sizes)",
-                   "0 (internal forces only)", "%.2e" % drift, float(drift), 1e-12),
+                   "0 (internal forces only)", "%.2e" % drift, float(drift), 1e-11,
+                   note="%d steps; position rounding ~1e-13" % summ["steps"]),
             within(group, case, "max |total momentum| / sum m|v|", "0", "%.2e" % p_rel,
                    float(p_rel), 1e-10)]
     if rotation:

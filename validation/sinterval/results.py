@@ -57,7 +57,14 @@ class Context:
 
 
 def yade_command():
-    """The YADE launcher, or None with the reason."""
+    """The YADE launcher, or None with the reason. SINTER_YADE overrides the
+    `yade` found on PATH (a missing file there simulates a machine without
+    YADE)."""
+    forced = os.environ.get("SINTER_YADE")
+    if forced:
+        if os.access(forced, os.X_OK):
+            return forced, ""
+        return None, "YADE not found at SINTER_YADE=%s" % forced
     exe = shutil.which("yade")
     if exe is None:
         return None, ("YADE is not installed (no `yade` on PATH; Debian package `yade`, "
