@@ -30,25 +30,9 @@ variable        s equal step
 @variables
 """
 
-# two triangles spanning the plane z = 0 (LIGGGHTS refuses meshes smaller
-# than 1e-4 in SI units; see tests/integration/test_two_body.py)
-STL = """solid plane
-facet normal 0 0 1
- outer loop
-  vertex {m} {m} 0
-  vertex {p} {m} 0
-  vertex {p} {p} 0
- endloop
-endfacet
-facet normal 0 0 1
- outer loop
-  vertex {m} {m} 0
-  vertex {p} {p} 0
-  vertex {m} {p} 0
- endloop
-endfacet
-endsolid plane
-"""
+# two triangles spanning the plane z = 0, from the integration tests
+# (LIGGGHTS refuses meshes smaller than 1e-4 in SI units)
+from test_two_body import STL  # noqa: E402
 
 
 class Body:
