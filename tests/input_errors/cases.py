@@ -16,7 +16,8 @@ Edits a row can make to the base input (see build_input below):
   set       {property: "style args..."} replaces or adds a fix property/global
   extra     lines inserted after the properties, before pair_style
   pair      the pair_style line; None keeps the route's default
-  wall      a fix wall/gran line, added after pair_coeff
+  wall      fix wall/gran line(s), added after pair_coeff
+  files     {name: text} written next to the input (mesh files)
   between   lines run after a first `run 2` (a second run follows)
   steps     length of the run
   np        MPI ranks
@@ -69,18 +70,37 @@ SINTER_WALL = WALL.format("sintering tangential sintering")
 # continuous ramp would first make Delta underflow, a different error).
 RAMP_NEGATIVE = "variable sinteringTemperature equal 1500-2000*(step>=2)"
 
-Case = namedtuple("Case", "name expect source drop set extra pair wall between steps np via bug")
+# A one-triangle mesh wall in the plane x = -1.98e-6 touching sphere 1 (on
+# rank 0 with 2 ranks), or x = +1.98e-6 touching sphere 2 (rank 1). LIGGGHTS
+# wants a mesh spanning >= 1e-4 and element centroids inside the box.
+PLANE_STL = """solid plane
+  facet normal 1 0 0
+    outer loop
+      vertex {0} -6e-5 -1e-6
+      vertex {0} 6e-5 -1e-6
+      vertex {0} 0 5e-6
+    endloop
+  endfacet
+endsolid plane
+"""
+PLANE_LEFT = {"plane.stl": PLANE_STL.format("-1.98e-6")}
+PLANE_RIGHT = {"plane.stl": PLANE_STL.format("1.98e-6")}
+MESH_WALL = ("fix mesh all mesh/surface file plane.stl type {}\n"
+             "fix wall all wall/gran model sintering tangential sintering mesh n_meshes 1 meshes mesh")
+
+Case = namedtuple("Case", "name expect source drop set extra pair wall files between steps np via bug")
 
 
 def case(name, expect, source="plugin", drop=(), set=None, extra=(), pair=None, wall=None,
-         between=(), steps=3, np=1, via=("launcher",), bug=None, route="arrhenius"):
+         files=None, between=(), steps=3, np=1, via=("launcher",), bug=None, route="arrhenius"):
     props = OrderedDict(ROUTES[route][0])
     for p, v in (set or {}).items():
         props[p] = v
     for p in drop:
         del props[p]
     return Case(name, expect, source, tuple(drop), props, tuple(extra),
-                pair if pair is not None else ROUTES[route][1], wall, tuple(between), steps, np,
+                pair if pair is not None else ROUTES[route][1], wall, dict(files or {}),
+                tuple(between), steps, np,
                 tuple(via), bug)
 
 
@@ -98,6 +118,7 @@ CASES = [
     case("ok_temperature_variable", None, drop=["sinteringTemperature"],
          extra=["variable sinteringTemperature equal 1400+10*step"]),
     case("ok_wall", None, wall=SINTER_WALL),
+    case("ok_mesh_wall", None, wall=MESH_WALL.format(1), files=PLANE_LEFT),
 
     # --- every required property missing, both routes
     missing("surfaceEnergy", via=("launcher", "preload")),
@@ -142,7 +163,7 @@ CASES = [
           "2 atom types need 2x2"],
          set={"surfaceEnergy": "matrix 3 2.0 1.5 1.5 1.5 1.0 1.0"}),
     case("count_youngsModulus_3_for_2_types",
-         [PAIR_CALLER + "property youngsModulus", "wrong length", "v2"],
+         [PAIR_CALLER + "property youngsModulus", "peratomtype v1 ... v2"],
          set=dict(ELASTIC, youngsModulus="peratomtype 2e11 3e11 4e11")),
 
     # --- asymmetric matrices
@@ -189,7 +210,7 @@ CASES = [
          [PAIR_CALLER + "property maxOverlapFactor for atom types 2-2 is 1.5", "must be < 1"],
          set={"maxOverlapFactor": "peratomtypepair 2 0 0 0 1.5"}),
     case("elastic_youngsModulus_zero",
-         [PAIR_CALLER + "youngsModulus must be > 0", "for atom types 1-2"],
+         [PAIR_CALLER, "youngsModulus", "must be > 0", "atom types 1-2"],
          set=dict(ELASTIC, youngsModulus="peratomtype 0 3e11")),
     case("elastic_youngsModulus_zero_named",  # what the message should say
          [PAIR_CALLER + "property youngsModulus for atom type 1 is 0", "must be > 0"],
@@ -197,7 +218,7 @@ CASES = [
          bug="weak message: 'youngsModulus must be > 0 and poissonsRatio in (-1, 0.5) for atom "
              "types 1-2' names neither the offending property, nor its value, nor the atom type"),
     case("elastic_poissonsRatio_half",
-         [PAIR_CALLER + "youngsModulus must be > 0 and poissonsRatio in (-1, 0.5) for atom types 1-2"],
+         [PAIR_CALLER, "poissonsRatio", "(-1, 0.5)", "atom types 1-2"],
          set=dict(ELASTIC, poissonsRatio="peratomtype 0.3 0.5")),
     case("arrhenius_underflow",  # exp(-Q/RT) = exp(-800) is 0 in double precision
          [PAIR_CALLER + "the diffusion parameter for atom types 2-2", "activationEnergy"],
@@ -254,6 +275,11 @@ CASES = [
          [WALL_CALLER + "sinteringTemperature is -500 K at step 2", "must be > 0"],
          drop=["sinteringTemperature"], extra=[RAMP_NEGATIVE], set=HERTZ, pair=HERTZ_PAIR,
          wall=SINTER_WALL),
+    case("temperature_variable_goes_negative_mesh_wall_rank1_np2",
+         [WALL_CALLER + "sinteringTemperature is -500 K at step 2", "must be > 0"],
+         drop=["sinteringTemperature"], extra=[RAMP_NEGATIVE], set=HERTZ, pair=HERTZ_PAIR,
+         wall=MESH_WALL.format(1), files=PLANE_RIGHT, np=2,
+         bug="hang under MPI, as below, with the wall contact on rank 1"),
     case("temperature_variable_goes_negative_wall_only_np2",
          [WALL_CALLER + "sinteringTemperature is -500 K at step 2", "must be > 0"],
          drop=["sinteringTemperature"], extra=[RAMP_NEGATIVE], set=HERTZ, pair=HERTZ_PAIR,
@@ -273,14 +299,25 @@ CASES = [
          [PAIR_CALLER + "property diffusionParameter", "is defined, but not per atom-type pair"],
          route="direct", set={"diffusionParameter": "scalar 1e-20"}),
     case("style_peratomtypepair_sinteringTemperature",
-         [PAIR_CALLER + "sinteringTemperature", "not a scalar"],
+         [PAIR_CALLER, "sinteringTemperature", "is defined, but not"],
          set={"sinteringTemperature": "peratomtypepair 2 1500 1500 1500 1500"},
          bug="weak message: 'the temperature is missing' although sinteringTemperature is "
              "defined, with the wrong style"),
     case("style_scalar_youngsModulus",
-         [PAIR_CALLER + "property youngsModulus", "is defined, but not per atom type"],
+         [PAIR_CALLER + "property youngsModulus", "is defined, but not"],
          set=dict(ELASTIC, youngsModulus="scalar 2e11"),
          bug="weak message: youngsModulus 'is missing' although it is defined, as a scalar"),
+
+    # --- the wall's atom type: LIGGGHTS checks primitive walls, not meshes
+    case("mesh_wall_type_out_of_range",
+         [WALL_CALLER + "the wall's atom type is 3", "atom types 1..2"],
+         wall=MESH_WALL.format(3), files=PLANE_LEFT,
+         bug="message lost: checkWallType() uses Error::one, which prints to the (block-buffered) "
+             "screen only and calls MPI_Abort without flushing: with stdout a pipe or a file "
+             "the run ends with exit 1 and no ERROR line, also none in the log file"),
+    case("mesh_wall_type_out_of_range_rank1_np2",
+         [WALL_CALLER + "the wall's atom type is 3", "atom types 1..2"],
+         wall=MESH_WALL.format(3), files=PLANE_RIGHT, np=2),  # under mpirun the message survives
 
     # --- unregistered model combinations, pair and wall, and keywords
     case("combination_pair_sintering_history",

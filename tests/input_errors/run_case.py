@@ -120,6 +120,9 @@ def main():
         input_file = os.path.join(work, "in." + c.name)
         with open(input_file, "w") as f:
             f.write(cases.build_input(c))
+        for name, text in c.files.items():
+            with open(os.path.join(work, name), "w") as f:
+                f.write(text)
         cmd, env = command(args, input_file, os.path.join(work, "log.liggghts"))
         proc = subprocess.run(cmd, cwd=work, env=env, stdout=subprocess.PIPE,
                               stderr=subprocess.STDOUT)
