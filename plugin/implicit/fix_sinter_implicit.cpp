@@ -380,7 +380,9 @@ void FixSinterImplicit::final_integrate() {
   lastResidual_ = res.relativeResidual;
   lastDt_ = dt;
   totalSteps_ += 1.0;
-  double nc = static_cast<double>(network_.contacts().size());
+  // a contact with a ghost is listed on both ranks: count each half
+  double nc = 0.0;
+  for (const sinter::implicit::ViscousContact& c : network_.contacts()) nc += c.jOwned ? 1.0 : 0.5;
   MPI_Allreduce(&nc, &contactsGlobal_, 1, MPI_DOUBLE, MPI_SUM, world);
 
   if (!res.converged) {

@@ -32,4 +32,7 @@ function(sinter_implicit_test name script label timeout)
     ENVIRONMENT "${_implicit_env}")
 endfunction()
 
-# (integration cases are added below as their scripts land)
+sinter_implicit_test(closed_form         test_closed_form.py  quick 120)
+sinter_implicit_test(closed_form_preload test_closed_form.py  quick 120 --preload)
+sinter_implicit_test(options             test_options.py      quick 180)
+sinter_implicit_test(mpi_and_restart     test_mpi_restart.py  quick 300)

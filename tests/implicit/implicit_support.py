@@ -163,7 +163,7 @@ def run(text, directory, name, np_ranks=1, timeout=600, expect_failure=False, pr
     t0 = time.time()
     before = _children_maxrss()
     proc = subprocess.run(cmd, cwd=directory, env=env, stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, universal_newlines=True)
+                          stderr=subprocess.STDOUT, universal_newlines=True, errors="replace")
     seconds = time.time() - t0
     log = open(logfile, errors="replace").read() if os.path.exists(logfile) else ""
     if proc.returncode != 0 and not expect_failure:

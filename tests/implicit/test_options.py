@@ -1,0 +1,135 @@
+"""The implicit integrator's keywords and its life cycle in a LIGGGHTS input:
+
+- f_implicit[...] is usable in thermo_style before the first run
+- a conflicting time integrator (fix nve/sphere) is rejected with a message
+  that names it; so are fix wall/gran and inadmissible keyword values
+- non-convergence is an error (implicitStrict on, the default) or a counted
+  warning (implicitStrict off), never silent
+- repeated `run` commands continue exactly (run 15 + run 15 == run 30)
+- `pair_style ... implicit off` removes the fix: fix nve/sphere runs again
+- a pair style without the sintering model leaves a stale fix: error, and
+  `unfix implicit` clears it
+"""
+
+import numpy as np
+
+import implicit_support as s
+
+BASE = """atom_style      granular
+atom_modify     map array
+boundary        f f f
+newton          off
+communicate     single vel yes
+units           si
+region          box block -4e-6 4e-6 -4e-6 4e-6 -4e-6 4e-6 units box
+create_box      1 box
+neighbor        2e-7 bin
+neigh_modify    delay 0
+fix pG all property/global surfaceEnergy peratomtypepair 1 2.0
+fix pD all property/global diffusionParameter peratomtypepair 1 1e-28
+fix pE all property/global tangentialViscosity peratomtypepair 1 0.01
+fix pC all property/global maxOverlapFactor peratomtypepair 1 0
+create_atoms 1 single -0.99e-6 0 0 units box
+create_atoms 1 single 0.99e-6 0.05e-6 0 units box
+create_atoms 1 single 0.0 1.68e-6 0.1e-6 units box
+set atom * diameter 2e-6 density 8900
+timestep 1e-6
+"""
+
+PAIR = "pair_style gran model sintering tangential sintering directDiffusion on {kw}\npair_coeff * *\n"
+THERMO = "thermo_style custom step time f_implicit[1] f_implicit[2] f_implicit[3] f_implicit[7]\nthermo 5\n"
+
+
+def expect_error(d, name, text, needle):
+    r = s.run(text, d, name, expect_failure=True, timeout=60)
+    ok = r.returncode != 0 and needle in r.log
+    print(("  ok   " if ok else "  FAIL ") + "%s: error naming '%s'" % (name, needle))
+    if not ok:
+        print("\n".join(r.log.strip().splitlines()[-8:]))
+    return ok
+
+
+def final_positions(path):
+    frames = s.read_dump(path)
+    last = max(frames)
+    header, data = frames[last]
+    return data[:, [header.index(c) for c in ("x", "y", "z")]]
+
+
+def main():
+    d = s.workdir("options")
+    kw = s.implicit_keywords(tol=1e-10, maxit=200, adaptive=True, change=0.01)
+    results = []
+
+    # 1. thermo before the first run, and the run itself
+    r = s.run(BASE + PAIR.format(kw=kw) + THERMO + "run 20\n", d, "thermo_first", timeout=60)
+    ok = "implicit" in r.log and r.returncode == 0
+    results.append(ok)
+    print(("  ok   " if ok else "  FAIL ") + "f_implicit in thermo before the first run")
+
+    # 2. conflicts and bad values
+    results.append(expect_error(d, "nve_conflict", BASE + PAIR.format(kw=kw) +
+                                "fix integ all nve/sphere\nrun 5\n", "fix integ (nve/sphere) also integrates"))
+    results.append(expect_error(d, "wall_conflict", BASE + PAIR.format(kw=kw) +
+                                "fix pY all property/global youngsModulus peratomtype 2e11\n"
+                                "fix pP all property/global poissonsRatio peratomtype 0.3\n"
+                                "fix w all wall/gran model sintering tangential sintering primitive type 1 zplane -3e-6\n"
+                                "run 5\n", "wall contacts are not part of the implicit system"))
+    results.append(expect_error(d, "bad_tolerance", BASE + PAIR.format(kw="implicit on implicitTolerance 0"),
+                                "implicitTolerance is 0"))
+    results.append(expect_error(d, "bad_precond", BASE + PAIR.format(kw="implicit on implicitPreconditioner 5"),
+                                "implicitPreconditioner is 5"))
+    results.append(expect_error(d, "bad_keyword", BASE + PAIR.format(kw="implicit on implicitTolerence 1e-6"),
+                                "implicitTolerence"))
+
+    # 3. non-convergence: error by default, counted warning with implicitStrict off
+    tight = "implicit on implicitTolerance 1e-15 implicitMaxIterations 1 implicitPreconditioner 0"
+    results.append(expect_error(d, "not_converged", BASE + PAIR.format(kw=tight) + THERMO + "run 5\n",
+                                "conjugate gradient not converged"))
+    r = s.run(BASE + PAIR.format(kw=tight + " implicitStrict off") + THERMO + "run 5\n"
+              + 'print "NONCONVERGED ${nc}"\n'.replace("${nc}", "$(f_implicit[7])"), d, "warn_only", timeout=60)
+    nc = [float(l.split()[1]) for l in r.log.splitlines() if l.startswith("NONCONVERGED")]
+    ok = "WARNING" in r.log and "not converged" in r.log and nc and nc[-1] >= 1
+    results.append(bool(ok))
+    print(("  ok   " if ok else "  FAIL ") + "implicitStrict off: warning and f_implicit[7] = %s" % nc)
+
+    # 4. run 15 + run 15 == run 30
+    dump = "dump dd all custom 30 {f} id x y z\ndump_modify dd sort id format \"%d %.17g %.17g %.17g\"\n"
+    s.run(BASE + PAIR.format(kw=kw) + THERMO + dump.format(f="one.txt") + "run 30\n", d, "one_run", timeout=60)
+    s.run(BASE + PAIR.format(kw=kw) + THERMO + dump.format(f="two.txt") + "run 15\nrun 15\n", d, "two_runs",
+          timeout=60)
+    a, b = final_positions(d + "/one.txt"), final_positions(d + "/two.txt")
+    diff = np.abs(a - b).max()
+    ok = diff <= 1e-18
+    results.append(ok)
+    print(("  ok   " if ok else "  FAIL ") + "run 15 + run 15 == run 30 (max |dx| = %.1e m)" % diff)
+
+    # 5. implicit off removes the fix; explicit integration runs again
+    r = s.run(BASE + PAIR.format(kw=kw) + "run 5\n" + PAIR.format(kw="implicit off") +
+              "fix integ all nve/sphere\ntimestep 1e-14\nrun 5\n", d, "switch_off", timeout=60)
+    results.append(r.returncode == 0)
+    print(("  ok   " if r.returncode == 0 else "  FAIL ") + "implicit off + fix nve/sphere after an implicit run")
+    results.append(expect_error(d, "gone_after_off", BASE + PAIR.format(kw=kw) + "run 5\n" +
+                                PAIR.format(kw="implicit off") + "fix integ all nve/sphere\n" + THERMO +
+                                "run 5\n", "Could not find thermo custom fix ID"))
+
+    # 6. a pair style without the sintering model: stale fix, then unfix
+    hooke = ("fix pY all property/global youngsModulus peratomtype 5e6\n"
+             "fix pP all property/global poissonsRatio peratomtype 0.3\n"
+             "fix pR all property/global coefficientRestitution peratomtypepair 1 0.5\n"
+             "fix pF all property/global coefficientFriction peratomtypepair 1 0.5\n"
+             "pair_style gran model hertz tangential history\npair_coeff * *\n")
+    results.append(expect_error(d, "stale_fix", BASE + PAIR.format(kw=kw) + "run 5\n" + hooke + "run 5\n",
+                                "unfix implicit"))
+    r = s.run(BASE + PAIR.format(kw=kw) + "run 5\n" + hooke + "unfix implicit\nfix integ all nve/sphere\n"
+              "timestep 1e-12\nrun 5\n", d, "unfix_then_hertz", timeout=60)
+    results.append(r.returncode == 0)
+    print(("  ok   " if r.returncode == 0 else "  FAIL ") + "unfix implicit, then another pair style runs")
+
+    if not all(results):
+        s.fail("%d of %d checks failed" % (results.count(False), len(results)))
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
