@@ -13,7 +13,7 @@ target_compile_options(sinter_implicit_unit_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(sinter_implicit_unit_tests
   DISCOVERY_TIMEOUT 60
   TEST_PREFIX "implicit."
-  PROPERTIES LABELS "quick;unit;implicit")
+  PROPERTIES LABELS quick)  # one label only: gtest_discover_tests splits lists; select with -R "^implicit\\."
 
 set(_implicit_env
   "SINTER_LAUNCHER=${SINTER_LAUNCHER}"
