@@ -45,6 +45,14 @@ constexpr ParameterSpec tangentialViscosity{
 constexpr ParameterSpec maxOverlapFactor{
     "maxOverlapFactor", "c_max", "-", 0.0, true, 1.0,
     "end of sintering at xi_max = c_max 2 R*; 0 = sintering never stops"};
+// Per atom type, LIGGGHTS' usual names; only needed when some c_max > 0 (the
+// elastic neck beyond the end of sintering, stiffness 2 E* a_cap).
+constexpr ParameterSpec youngsModulus{
+    "youngsModulus", "E", "Pa", 0.0, false, kNone,
+    "Young's modulus, for the elastic neck beyond the cap (only if some c_max > 0)"};
+constexpr ParameterSpec poissonsRatio{
+    "poissonsRatio", "nu", "-", -1.0, false, 0.5,
+    "Poisson's ratio, for the elastic neck beyond the cap (only if some c_max > 0)"};
 constexpr ParameterSpec sinteringTemperature{
     "sinteringTemperature", "T", "K", 0.0, false, kNone,
     "temperature (scalar property, or an equal-style variable of that name)"};

@@ -12,6 +12,8 @@ NORMAL_MODEL(SINTERING,sintering,40)
 
 #include "contact_models.h"
 #include "normal_model_base.h"
+#include "comm.h"
+#include "error.h"
 #include "neighbor.h"
 
 #include "sintering_law.h"
@@ -48,6 +50,7 @@ class NormalModel<SINTERING> : public NormalModelBase {
   }
 
   void registerSettings(Settings& settings) {
+    settingsGiven_ = true;
     settings.registerOnOff("neckMemory", options_.neckMemory, true);
     settings.registerOnOff("directDiffusion", directDiffusion_, false);
 #ifdef SINTER_HAVE_IMPLICIT
@@ -61,6 +64,11 @@ class NormalModel<SINTERING> : public NormalModelBase {
   }
 
   void connectToProperties(PropertyRegistry&) {
+    if (!settingsGiven_ && comm->me == 0)
+      error->warning(FLERR,
+                     "sintering model recreated from a restart file: its keywords (neckMemory, "
+                     "directDiffusion, tangentialRotation) are at their defaults; repeat the "
+                     "pair_style line after read_restart to keep them");
     table_.connect(directDiffusion_);
     // surfacesClose() is only called inside this distance; it is where a
     // neck that was pulled apart is forgotten.
@@ -89,7 +97,9 @@ class NormalModel<SINTERING> : public NormalModelBase {
     // uses n = -en, so the approach velocity is -vn.
     const sinter::NormalContact c =
         sinter::evaluateNormal(law, rStar, sidata.deltan, -sidata.vn, storedNeck, options_);
-    if (sidata.computeflag && sidata.shearupdate) storedNeck = c.storedNeckRadiusSq;
+    // max() is idempotent, so the setup pass of a run may store too
+    // (shearupdate is 0 there): a neck that shrinks in step 1 is kept.
+    if (sidata.computeflag) storedNeck = c.storedNeckRadiusSq;
 
     // Core: > 0 attracts i towards j. LIGGGHTS: Fn > 0 pushes i along en.
     const double Fn = -c.forceAlongN;
@@ -118,6 +128,7 @@ class NormalModel<SINTERING> : public NormalModelBase {
   int neckOffset_;
   sinter::LawOptions options_;
   bool directDiffusion_ = false;
+  bool settingsGiven_ = false;  // false after read_restart without a pair_style line
 #ifdef SINTER_HAVE_IMPLICIT
   Sintering::ImplicitHookState implicit_;
   bool implicitIsWall_ = false;

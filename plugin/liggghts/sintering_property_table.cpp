@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "fix_property_global.h"
 #include "input.h"
@@ -45,17 +46,28 @@ std::string SinteringPropertyTable::pairLabel(int i, int j) const {
   return s.str();
 }
 
+// "a scalar", "a vector or per atom type", ... if NAME is defined with
+// another style than the one asked for; empty if it is not defined at all.
+std::string SinteringPropertyTable::definedStyleOf(const char* name) {
+  char* n = const_cast<char*>(name);
+  const char* styles[][2] = {{"scalar", "a scalar"},
+                             {"vector", "a vector (or per atom type)"},
+                             {"matrix", "a matrix (or per atom-type pair)"}};
+  for (const auto& style : styles)
+    if (modify->find_fix_property(n, "property/global", style[0], 0, 0, caller_, false))
+      return style[1];
+  return std::string();
+}
+
 std::vector<double> SinteringPropertyTable::readPairMatrix(const sinter::ParameterSpec& spec) {
   char* name = const_cast<char*>(spec.name);
   Fix* found = modify->find_fix_property(name, "property/global", "peratomtypepair",
                                          0, 0, caller_, false);
   if (!found) {
     std::ostringstream s;
-    const bool otherStyle =
-        modify->find_fix_property(name, "property/global", "scalar", 0, 0, caller_, false) ||
-        modify->find_fix_property(name, "property/global", "vector", 0, 0, caller_, false);
+    const std::string other = definedStyleOf(spec.name);
     s << "property " << spec.name << " [" << spec.unit << "] ("  << spec.meaning << ") "
-      << (otherStyle ? "is defined, but not per atom-type pair" : "is missing")
+      << (other.empty() ? "is missing" : "is defined as " + other + ", but not per atom-type pair")
       << "; define it as 'fix ID all property/global " << spec.name << " peratomtypepair "
       << ntypes_ << " v11 v12 ...' with " << ntypes_ * ntypes_ << " values for "
       << ntypes_ << " atom types";
@@ -94,19 +106,35 @@ std::vector<double> SinteringPropertyTable::readPairMatrix(const sinter::Paramet
   return m;
 }
 
-std::vector<double> SinteringPropertyTable::readPerTypeVector(const char* name, const char* unit) {
-  Fix* found = modify->find_fix_property(const_cast<char*>(name), "property/global",
+std::vector<double> SinteringPropertyTable::readPerTypeVector(const sinter::ParameterSpec& spec) {
+  Fix* found = modify->find_fix_property(const_cast<char*>(spec.name), "property/global",
                                          "peratomtype", 0, 0, caller_, false);
   if (!found || found->size_vector != ntypes_) {
     std::ostringstream s;
-    s << "property " << name << " [" << unit << "] is "
-      << (found ? "of the wrong length" : "missing")
-      << "; it is needed for the elastic neck beyond maxOverlapFactor > 0: define 'fix ID all "
-         "property/global " << name << " peratomtype v1 ... v" << ntypes_ << "'";
+    const std::string other = definedStyleOf(spec.name);
+    s << "property " << spec.name << " [" << spec.unit << "] is ";
+    if (found)
+      s << "defined with " << found->size_vector << " values for " << ntypes_ << " atom types";
+    else if (!other.empty())
+      s << "defined as " << other << ", but not per atom type";
+    else
+      s << "missing";
+    s << "; it is needed for the elastic neck beyond maxOverlapFactor > 0: define 'fix ID all "
+         "property/global " << spec.name << " peratomtype v1 ... v" << ntypes_ << "'";
     fail(s.str());
   }
   std::vector<double> v(ntypes_ + 1, 0.0);
-  for (int i = 1; i <= ntypes_; ++i) v[i] = found->compute_vector(i - 1);
+  for (int i = 1; i <= ntypes_; ++i) {
+    v[i] = found->compute_vector(i - 1);
+    const std::string why = sinter::violation(spec, v[i]);
+    if (!why.empty()) {
+      std::ostringstream s;
+      s << "property " << spec.name << " for atom type " << i << " is " << v[i] << " "
+        << spec.unit << ": " << spec.symbol << " " << why
+        << " (needed because maxOverlapFactor > 0)";
+      fail(s.str());
+    }
+  }
   return v;
 }
 
@@ -118,6 +146,8 @@ void SinteringPropertyTable::checkWallType(int wallType) {
   error->one(FLERR, (std::string(caller_) + ": " + s.str()).c_str());
 }
 
+// Finds the temperature source (sets temperatureVariable_ and
+// scalarTemperature_) and returns the temperature now.
 double SinteringPropertyTable::readTemperature() {
   char* name = const_cast<char*>(kTemperatureName);
   const int ivar = input->variable->find(name);
@@ -132,10 +162,17 @@ double SinteringPropertyTable::readTemperature() {
     temperatureVariable_ = ivar;
     return input->variable->compute_equal(ivar);
   }
-  if (!scalar)
+  if (!scalar) {
+    const std::string other = definedStyleOf(kTemperatureName);
+    if (!other.empty())
+      fail(std::string("property ") + kTemperatureName + " is defined as " + other +
+           ", not a scalar: define 'fix ID all property/global " + kTemperatureName +
+           " scalar T' [K]");
     fail(std::string("the temperature is missing: define 'fix ID all property/global ") +
          kTemperatureName + " scalar T' [K] or 'variable " + kTemperatureName + " equal ...'");
-  return scalar->compute_scalar();
+  }
+  scalarTemperature_ = scalar->compute_scalar();
+  return scalarTemperature_;
 }
 
 void SinteringPropertyTable::connect(bool directDiffusion) {
@@ -161,8 +198,8 @@ void SinteringPropertyTable::connect(bool directDiffusion) {
   for (double c : cmax) anyCap = anyCap || c > 0.0;
   std::vector<double> E, nu;
   if (anyCap) {
-    E = readPerTypeVector("youngsModulus", "Pa");
-    nu = readPerTypeVector("poissonsRatio", "-");
+    E = readPerTypeVector(sinter::param::youngsModulus);
+    nu = readPerTypeVector(sinter::param::poissonsRatio);
   }
 
   for (int i = 1; i <= ntypes_; ++i) {
@@ -172,37 +209,47 @@ void SinteringPropertyTable::connect(bool directDiffusion) {
       law.viscosityRatio = eta[i * stride_ + j];
       law.maxOverlapFactor = cmax[i * stride_ + j];
       if (directDiffusion_) law.diffusionParameter = delta[i * stride_ + j];
-      if (law.maxOverlapFactor > 0.0) {
-        if (!(E[i] > 0.0) || !(E[j] > 0.0) || !(nu[i] > -1.0 && nu[i] < 0.5) ||
-            !(nu[j] > -1.0 && nu[j] < 0.5)) {
-          std::ostringstream s;
-          s << "youngsModulus must be > 0 and poissonsRatio in (-1, 0.5) for "
-            << pairLabel(i, j) << ", whose maxOverlapFactor is > 0";
-          fail(s.str());
-        }
+      if (law.maxOverlapFactor > 0.0)
         law.effectiveModulus = effectiveModulus(E[i], nu[i], E[j], nu[j]);
-      }
     }
   }
 
-  if (directDiffusion_) {
-    temperatureVariable_ = -1;
-    refreshedAtStep_ = update->ntimestep;
-    return;  // no temperature needed: Delta is given
-  }
-  refresh();
+  temperatureVariable_ = -1;
+  refreshedAtStep_ = update->ntimestep;
+  if (directDiffusion_) return;  // no temperature needed: Delta is given
+  resolve(readTemperature());
 }
 
 void SinteringPropertyTable::refresh() {
   refreshedAtStep_ = update->ntimestep;
   if (directDiffusion_) return;
-  const double T = temperatureVariable_ >= 0 ? input->variable->compute_equal(temperatureVariable_)
-                                             : readTemperature();
+  resolve(temperatureVariable_ >= 0 ? input->variable->compute_equal(temperatureVariable_)
+                                    : scalarTemperature_);
+}
+
+// Error::one of LIGGGHTS 3.8 neither flushes the screen nor writes the log
+// before MPI_Abort, so a piped run would lose the message: do the same with
+// both flushed.
+void SinteringPropertyTable::failOne(const std::string& message) {
+  const std::string text = std::string(caller_) + ": " + message;
+  for (FILE* out : {screen, logfile}) {
+    if (!out) continue;
+    fprintf(out, "ERROR on proc %d: %s (%s:%d)\n", comm->me, text.c_str(), __FILE__, __LINE__);
+    fflush(out);
+  }
+  MPI_Abort(world, 1);
+  std::abort();  // not reached
+}
+
+// Delta of every pair at temperature T. Errors use Error::one: during a run
+// this may be reached from a wall contact on one rank only, and Error::all
+// would wait for the other ranks forever.
+void SinteringPropertyTable::resolve(double T) {
   const std::string why = sinter::violation(sinter::param::sinteringTemperature, T);
   if (!why.empty()) {
     std::ostringstream s;
     s << kTemperatureName << " is " << T << " K at step " << update->ntimestep << ": T " << why;
-    fail(s.str());
+    failOne(s.str());
   }
   if (T == temperature_) return;  // Delta already resolved for this temperature
   temperature_ = T;
@@ -217,7 +264,7 @@ void SinteringPropertyTable::refresh() {
         s << "the diffusion parameter for " << pairLabel(i, j) << " at T = " << T
           << " K is " << Delta << " m^5/(N s) (exp(-Q/RT) under- or overflows); check "
           << "activationEnergy and " << kTemperatureName;
-        fail(s.str());
+        failOne(s.str());
       }
       laws_[k].diffusionParameter = Delta;
     }

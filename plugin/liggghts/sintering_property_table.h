@@ -27,11 +27,14 @@ class SinteringPropertyTable : protected LAMMPS_NS::Pointers {
  public:
   SinteringPropertyTable(LAMMPS_NS::LAMMPS* lmp, bool isWall);
 
-  // Reads and checks all properties. Called at every init (each `run`).
+  // Reads and checks all properties, and finds the temperature source
+  // afresh (variables and fixes may change between runs). Called at every
+  // init (each `run`), on all ranks.
   void connect(bool directDiffusion);
 
   // Re-resolves Delta if the temperature can have changed since the last
-  // call; cheap when it has not (one integer compare).
+  // call; cheap when it has not (one integer compare). May run on one rank
+  // only (wall contacts), so its errors use Error::one.
   inline void refreshForStep() {
     if (update->ntimestep != refreshedAtStep_) refresh();
   }
@@ -46,9 +49,12 @@ class SinteringPropertyTable : protected LAMMPS_NS::Pointers {
 
  private:
   std::vector<double> readPairMatrix(const sinter::ParameterSpec& spec);
-  std::vector<double> readPerTypeVector(const char* name, const char* unit);
+  std::vector<double> readPerTypeVector(const sinter::ParameterSpec& spec);
+  std::string definedStyleOf(const char* name);
   double readTemperature();
   void refresh();
+  void resolve(double temperature);
+  [[noreturn]] void failOne(const std::string& message);
   std::string pairLabel(int i, int j) const;
   [[noreturn]] void fail(const std::string& message);
 
@@ -57,7 +63,8 @@ class SinteringPropertyTable : protected LAMMPS_NS::Pointers {
   int ntypes_ = 0;
   int stride_ = 0;
   int temperatureVariable_ = -1;  // index of the variable, -1 if scalar
-  double temperature_ = 0.0;
+  double scalarTemperature_ = 0.0;  // from fix property/global, read at connect
+  double temperature_ = 0.0;        // the one Delta is resolved for
   LAMMPS_NS::bigint refreshedAtStep_ = -1;
   std::vector<double> boundaryDiffusivity_, activationEnergy_, atomicVolume_;
   std::vector<sinter::PairLaw> laws_;

@@ -143,8 +143,8 @@ def simulate_discrete(m_eff, r_star, gamma, delta_fn, h0, S, dt, n_steps, every=
     starts a new `run`) LIGGGHTS re-evaluates it in its setup with the
     full-step velocity v(n) = u + dt F/(2m). u_init is the initial approach
     velocity (v_i - v_j).n. The neck is a^2 = max(stored, 4 R* h) with neck
-    memory (stored = the largest a^2 of the previous force evaluations; the
-    setup evaluations store nothing, as in the plugin), else 4 R* h.
+    memory (stored = the largest a^2 of the previous force evaluations, the
+    setup evaluations included, as in the plugin), else 4 R* h.
     Returns (steps, h[, stored a^2]) at every `every`-th step and at every
     step up to dense_until (pure Python).
     """
@@ -164,7 +164,9 @@ def simulate_discrete(m_eff, r_star, gamma, delta_fn, h0, S, dt, n_steps, every=
             a2 = stored
         return c_eta * a2 * a2 * inv_delta[n], a2
 
-    eta, _ = eta_of(h, 0)
+    eta, a2 = eta_of(h, 0)
+    if neck_memory:
+        stored = a2
     f = F_s - eta * u  # setup of the first run
     half = 0.5 * dt / m
     steps, hs, necks = [0], [h0], [stored]
@@ -177,7 +179,9 @@ def simulate_discrete(m_eff, r_star, gamma, delta_fn, h0, S, dt, n_steps, every=
         f = F_s - eta * u          # pair force with the half-step velocity
         u += half * f              # final_integrate: v(n)
         if n in setups:
-            eta, _ = eta_of(h, n)
+            eta, a2 = eta_of(h, n)
+            if neck_memory:
+                stored = a2
             f = F_s - eta * u      # new run: setup force with v(n)
         if n % every == 0 or n <= dense_until:
             steps.append(n)

@@ -74,7 +74,7 @@ def compare_contacts(ca, cb, radius):
         hb = cb[(a, b)][0]
         rs = lr.effective_radius(radius[a - 1], radius[b - 1])
         dxi.append(abs(ha - hb) / (4.0 * rs) / pc.R_AL)
-        # (the dump at step 0 comes from the setup, before any neck was stored)
+        # (at step 0 the stored neck is the one of the setup pass)
         drel.append(abs(ha - hb) / max(ha, hb, 1e-300))
     return True, max(dxi), max(drel)
 
