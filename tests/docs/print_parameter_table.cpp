@@ -27,5 +27,7 @@ int main() {
         &diffusionParameter, &tangentialViscosity, &maxOverlapFactor})
     row(*s, "peratomtypepair");
   row(sinteringTemperature, "scalar");
+  row(youngsModulus, "peratomtype");
+  row(poissonsRatio, "peratomtype");
   return 0;
 }
