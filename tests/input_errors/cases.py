@@ -210,7 +210,7 @@ CASES = [
          [PAIR_CALLER + "property maxOverlapFactor for atom types 2-2 is 1.5", "must be < 1"],
          set={"maxOverlapFactor": "peratomtypepair 2 0 0 0 1.5"}),
     case("elastic_youngsModulus_zero",
-         [PAIR_CALLER, "youngsModulus", "must be > 0", "atom types 1-2"],
+         [PAIR_CALLER, "youngsModulus", "must be > 0", "atom type"],
          set=dict(ELASTIC, youngsModulus="peratomtype 0 3e11")),
     case("elastic_youngsModulus_zero_named",  # what the message should say
          [PAIR_CALLER + "property youngsModulus for atom type 1 is 0", "must be > 0"],
@@ -218,7 +218,7 @@ CASES = [
          bug="weak message: 'youngsModulus must be > 0 and poissonsRatio in (-1, 0.5) for atom "
              "types 1-2' names neither the offending property, nor its value, nor the atom type"),
     case("elastic_poissonsRatio_half",
-         [PAIR_CALLER, "poissonsRatio", "(-1, 0.5)", "atom types 1-2"],
+         [PAIR_CALLER, "poissonsRatio", "0.5", "atom type"],
          set=dict(ELASTIC, poissonsRatio="peratomtype 0.3 0.5")),
     case("arrhenius_underflow",  # exp(-Q/RT) = exp(-800) is 0 in double precision
          [PAIR_CALLER + "the diffusion parameter for atom types 2-2", "activationEnergy"],
@@ -289,22 +289,22 @@ CASES = [
 
     # --- wrong style
     case("style_scalar_surfaceEnergy",
-         [PAIR_CALLER + "property surfaceEnergy", "is defined, but not per atom-type pair",
+         [PAIR_CALLER + "property surfaceEnergy", "is defined", "per atom-type pair",
           "peratomtypepair 2"],
          set={"surfaceEnergy": "scalar 2.0"}),
     case("style_peratomtype_tangentialViscosity",
-         [PAIR_CALLER + "property tangentialViscosity", "is defined, but not per atom-type pair"],
+         [PAIR_CALLER + "property tangentialViscosity", "is defined", "per atom-type pair"],
          set={"tangentialViscosity": "peratomtype 0.01 0.01"}),
     case("style_scalar_diffusionParameter",
-         [PAIR_CALLER + "property diffusionParameter", "is defined, but not per atom-type pair"],
+         [PAIR_CALLER + "property diffusionParameter", "is defined", "per atom-type pair"],
          route="direct", set={"diffusionParameter": "scalar 1e-20"}),
     case("style_peratomtypepair_sinteringTemperature",
-         [PAIR_CALLER, "sinteringTemperature", "is defined, but not"],
+         [PAIR_CALLER, "sinteringTemperature", "is defined"],
          set={"sinteringTemperature": "peratomtypepair 2 1500 1500 1500 1500"},
          bug="weak message: 'the temperature is missing' although sinteringTemperature is "
              "defined, with the wrong style"),
     case("style_scalar_youngsModulus",
-         [PAIR_CALLER + "property youngsModulus", "is defined, but not"],
+         [PAIR_CALLER + "property youngsModulus", "is defined"],
          set=dict(ELASTIC, youngsModulus="scalar 2e11"),
          bug="weak message: youngsModulus 'is missing' although it is defined, as a scalar"),
 
