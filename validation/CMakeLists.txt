@@ -17,7 +17,7 @@ if(NOT DEFINED SINTER_PLUGIN)
 endif()
 
 set(SINTER_VALIDATION_GROUPS two_particle error_scaling coble sliding yade clusters)
-# full-variant time limits [s] (measured: 25, 45, 15, 5, 110, 35 on a shared 2-core machine)
+# full-variant time limits [s] (measured: 30, 40, 11, 5, 90, 18 s on a shared 2-core machine)
 set(SINTER_VALIDATION_TIMEOUT_two_particle 300)
 set(SINTER_VALIDATION_TIMEOUT_error_scaling 400)
 set(SINTER_VALIDATION_TIMEOUT_coble 300)

@@ -86,7 +86,9 @@ the same masses `S rho V`, inertia `0.4 m r^2` and steps. YADE's leapfrog is
 LIGGGHTS' scheme inside one `run`; at each new LIGGGHTS `run` (stage)
 LIGGGHTS re-evaluates the force with the full-step velocity, which the YADE
 script reproduces by setting the stored velocity so that YADE's next kick
-gives the same velocity (the steps themselves are YADE's).
+gives the same velocity (the steps themselves are YADE's); the codes then
+agree to rounding. Plain YADE, without that reproduction, still agrees to
+about 1e-8, of order N_I^2 (each restart perturbs the velocity by O(N_I) for about one step).
 """
 
 

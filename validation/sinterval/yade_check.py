@@ -85,6 +85,11 @@ def yade(ctx):
         lig[tb.name] = (tb, stages, cols)
         law = dict(gamma=tb.contact.gamma, delta=tb.contact.delta, eta_ratio=tb.contact.eta_ratio)
         job["cases"].append(_case_json(tb.name, tb.bodies(), law, False, stages))
+        if not ctx.quick:
+            # plain YADE: no reproduction of LIGGGHTS' restart at the stage boundaries
+            plain = _case_json(tb.name + "_plain", tb.bodies(), law, False, stages)
+            plain["emulate_restart"] = False
+            job["cases"].append(plain)
     for sl in slides:
         cols, stages = checks.run_sliding_liggghts(ctx, GROUP, sl, dt_rate, 5.0)
         lig[sl.name] = (sl, stages, cols)
@@ -109,6 +114,14 @@ def yade(ctx):
         note = "%d common output steps, N_I = %.0e, t/t0 <= %.0e" % (len(common), n_i, t_mult)
         rows.append(within(GROUP, tb.name, "max |h_YADE/h_LIGGGHTS - 1|", "LIGGGHTS run, same S, dt",
                            "%.2e" % cross, cross, TOL_CROSS, note=note))
+        if tb.name + "_plain" in res:
+            yp = res[tb.name + "_plain"]
+            cp, il2, iy2 = np.intersect1d(cols["step"], np.array(yp["step"]), return_indices=True)
+            ok2 = cols["t"][il2] > 0
+            cross2 = float(np.max(np.abs(np.array(yp["h"])[iy2][ok2] / cols["h"][il2][ok2] - 1.0)))
+            rows.append(within(GROUP, tb.name, "max |h_YADE/h_LIGGGHTS - 1|, plain YADE (stage "
+                               "restarts not reproduced)", "LIGGGHTS run, same S, dt",
+                               "%.2e" % cross2, cross2, TOL_CROSS))
         rows.append(within(GROUP, tb.name, "max |h_YADE/h_cf - 1|", "closed form", "%.3e" % ey, ey,
                            checks.TOL_CLOSED))
         rows.append(within(GROUP, tb.name, "max |h_LIGGGHTS/h_cf - 1| (same run)", "closed form",
