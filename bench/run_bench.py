@@ -31,6 +31,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import packing  # noqa: E402
+import variants  # noqa: E402
 
 # --------------------------------------------------------------------------
 # Materials.  Type 1 = Ni, type 2 = Al2O3.  Sintering data as in the
@@ -276,7 +277,7 @@ def parse_cpu(path):
 
 
 def run_one(cfg, model, ranks, rep, inputs, out_dir, natoms, rmean):
-    tag = "%s_np%d_r%02d" % (model, ranks, rep)
+    tag = "%s_np%d_r%02d" % (model.replace(":", "-"), ranks, rep)
     logdir = os.path.join(out_dir, "logs")
     os.makedirs(logdir, exist_ok=True)
     logfile = os.path.join(logdir, tag + ".log")
@@ -285,13 +286,17 @@ def run_one(cfg, model, ranks, rep, inputs, out_dir, natoms, rmean):
     for f in (logfile, cpufile):
         if os.path.exists(f):
             os.remove(f)
-    with open(inputs[model]) as f:
+    base, _, variant = model.partition(":")
+    with open(inputs[base]) as f:
         text = f.read().replace("{cpufile}", cpufile)
     with open(infile, "w") as f:
         f.write(text)
     exe = os.path.join(cfg.build, "bin", "liggghts-sinter")
     cmd = ["mpirun", "-np", str(ranks), "--bind-to", "none", exe,
            "-in", infile, "-log", logfile, "-screen", "none"]
+    if variant:  # other builds of the plugin library (or controls), same launcher
+        for lib in cfg.variant_libs[variant]:
+            cmd += ["-plugin", lib]
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     t0 = time.time()
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -371,6 +376,8 @@ def summarize(rows, models, ranks_list):
                     s[name + "_paired_median"] = median(pr)
                 else:
                     s[name] = s[name + "_paired_median"] = float("nan")
+            s["ratio_loop_min"] = (s["us_per_step_min"] / min(r["us_per_step"] for r in base)
+                                   if base else float("nan"))
             summary.append(s)
     return summary
 
@@ -389,24 +396,36 @@ def format_table(summary, cfg, pstats, scale):
     add("NOTE: timings were taken on a shared, noisy 2-core machine; Loop/Pair are wall clock "
         "(LIGGGHTS 'Loop time' and 'Pair time'), CPU is rank-0 user+sys CPU time of the timed run.")
     add("")
-    hdr = ("%5s %-10s %4s %12s %10s %10s %10s %9s %9s %9s %9s %8s %6s"
-           % ("ranks", "model", "runs", "Loop us/st", "(min)", "Pair us/st", "CPU us/st",
-              "ratio", "ratio", "ratio", "neighs", "neighs", "sane"))
-    add(hdr)
-    add("%5s %-10s %4s %12s %10s %10s %10s %9s %9s %9s %9s %8s %6s"
-        % ("", "", "", "median", "", "median", "median", "Loop", "Pair", "CPU", "total", "/atom", ""))
-    add("-" * len(hdr))
+    cols = [("ranks", "", "%5d"), ("model", "", "%-14s"), ("runs", "", "%4d"),
+            ("Loop us/step", "median", "%12.1f"), ("Loop", "min", "%9.1f"),
+            ("Pair us/step", "median", "%12.1f"), ("Pair", "min", "%9.1f"),
+            ("CPU us/step", "median", "%11.1f"),
+            ("ratio Loop", "median", "%10.3f"), ("ratio Loop", "min", "%10.3f"),
+            ("ratio Pair", "median", "%10.3f"), ("ratio CPU", "median", "%9.3f"),
+            ("neighbors", "total", "%9d"), ("neighs", "/atom", "%6.3f"),
+            ("ghosts", "/rank", "%7.0f"), ("sane", "", "%4s")]
+    widths = [len(f % (0 if "d" in f or "f" in f else "")) for _, _, f in cols]
+    widths = [max(w, len(a), len(b)) for w, (a, b, _) in zip(widths, cols)]
+    add(" ".join(a.ljust(w) if f.endswith("s") else a.rjust(w) for w, (a, _, f) in zip(widths, cols)))
+    add(" ".join(b.ljust(w) if f.endswith("s") else b.rjust(w) for w, (_, b, f) in zip(widths, cols)))
+    add("-" * (sum(widths) + len(widths) - 1))
     for s in summary:
-        add("%5d %-10s %4d %12.1f %10.1f %10.1f %10.1f %9.3f %9.3f %9.3f %9d %8.3f %6s"
-            % (s["ranks"], s["model"], s["runs"], s["us_per_step_median"], s["us_per_step_min"],
-               s["pair_us_per_step_median"], s["cpu_us_per_step_median"], s["ratio_loop"],
-               s["ratio_pair"], s["ratio_cpu"], s["total_neighbors"], s["neighs_per_atom"],
-               "yes" if s["all_sane"] else "NO"))
+        vals = [s["ranks"], s["model"], s["runs"], s["us_per_step_median"], s["us_per_step_min"],
+                s["pair_us_per_step_median"], s["pair_us_per_step_min"], s["cpu_us_per_step_median"],
+                s["ratio_loop"], s["ratio_loop_min"], s["ratio_pair"], s["ratio_cpu"],
+                s["total_neighbors"], s["neighs_per_atom"], s["nghost_ave"],
+                "yes" if s["all_sane"] else "NO"]
+        add(" ".join((f % v).ljust(w) if f.endswith("s") else (f % v).rjust(w)
+                     for w, (_, _, f), v in zip(widths, cols, vals)))
     add("")
-    add("ratio = median(model) / median(hertz) at the same rank count; paired medians "
-        "(run k vs hertz run k) are in summary.csv.")
+    add("ratio = model / hertz at the same rank count, of the medians (or of the minima: the "
+        "least-disturbed runs); paired medians (run k vs hertz run k) are in summary.csv.")
+    add("At 2 ranks on a loaded 2-core machine Loop time is dominated by waiting for the "
+        "descheduled partner rank (Comm); Pair time is the better model-cost signal there.")
     add("hertz-cdf = hertz with neigh_modify contact_distance_factor 1.01, the neighbour "
         "cutoff the sintering model registers: the equal-neighbour-list control.")
+    add("hertz:rebuilt = the same built-in hertz/history code compiled with the plugin's "
+        "flags (-O3, inlined): the equal-compiler control.")
     for ranks in sorted(set(s["ranks"] for s in summary)):
         sint = [s for s in summary if s["ranks"] == ranks and s["model"] == "sintering"]
         if sint:
@@ -414,6 +433,13 @@ def format_table(summary, cfg, pstats, scale):
             add("  np=%d: sintering/hertz = %.3f (Loop), %.3f (Pair), %.3f (CPU)  -> goal <= 1.0: %s"
                 % (ranks, s["ratio_loop"], s["ratio_pair"], s["ratio_cpu"],
                    "met" if s["ratio_loop"] <= 1.0 else "NOT met"))
+            reb = [x for x in summary if x["ranks"] == ranks and x["model"] == "hertz:rebuilt"]
+            if reb:
+                r = reb[0]
+                add("        sintering/hertz:rebuilt = %.3f (Loop), %.3f (Pair), %.3f (CPU)"
+                    % (s["us_per_step_median"] / r["us_per_step_median"],
+                       s["pair_us_per_step_median"] / r["pair_us_per_step_median"],
+                       s["cpu_us_per_step_median"] / r["cpu_us_per_step_median"]))
     return "\n".join(lines)
 
 
@@ -428,6 +454,43 @@ def write_csv(path, rows, keys=None):
             w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items()})
 
 
+def parse_variants(ap, specs):
+    out = {}
+    for v in specs:
+        name, _, libs = v.partition("=")
+        libs = [os.path.abspath(l) for l in libs.split(":") if l]
+        if not name or not libs or not all(os.path.exists(l) for l in libs):
+            ap.error("--variant %r: expected NAME=LIB[:LIB...] with existing libraries" % v)
+        out[name] = libs
+    return out
+
+
+def source_state(cfg):
+    """What was measured: git commit, whether plugin/ had uncommitted edits,
+    and a hash of every plugin library used."""
+    import hashlib
+
+    def git(*args):
+        try:
+            return subprocess.run(["git", "-C", ROOT] + list(args), capture_output=True,
+                                  text=True, timeout=30).stdout.strip()
+        except Exception:
+            return ""
+    libs = {"default": os.path.join(cfg.build, "lib", "libliggghts_sinter.so")}
+    for name, ls in cfg.variant_libs.items():
+        for k, lib in enumerate(ls):
+            libs["%s_%d" % (name, k)] = lib
+    out = {"git_head": git("rev-parse", "HEAD"),
+           "plugin_uncommitted_changes": git("status", "--porcelain", "plugin").splitlines()}
+    for name, lib in libs.items():
+        if os.path.exists(lib):
+            with open(lib, "rb") as f:
+                out["lib_sha256_" + name] = hashlib.sha256(f.read()).hexdigest()
+            out["lib_mtime_" + name] = datetime.datetime.fromtimestamp(
+                os.path.getmtime(lib)).isoformat(timespec="seconds")
+    return out
+
+
 # --------------------------------------------------------------------------
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -436,12 +499,14 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "bench"),
                     help="output directory (default: %(default)s)")
     ap.add_argument("--particles", type=int, default=10000)
-    ap.add_argument("--steps", type=int, default=500, help="timed steps per run")
-    ap.add_argument("--warmup", type=int, default=50, help="untimed steps before the timed run")
+    ap.add_argument("--steps", type=int, default=300, help="timed steps per run")
+    ap.add_argument("--warmup", type=int, default=40, help="untimed steps before the timed run")
     ap.add_argument("--repeats", type=int, default=5, help="runs per configuration, interleaved")
     ap.add_argument("--ranks", default="1,2", help="comma-separated MPI rank counts")
-    ap.add_argument("--models", default="hertz,sintering,hertz-cdf",
-                    help="comma-separated, from: " + ", ".join(MODELS))
+    ap.add_argument("--models", default="hertz,sintering,hertz-cdf,hertz:rebuilt",
+                    help="comma-separated, from: " + ", ".join(MODELS) + "; MODEL:VARIANT runs "
+                         "MODEL with the plugin libraries of --variant VARIANT; hertz:rebuilt is "
+                         "the built-in hertz compiled with the plugin's flags (bench/hertz_rebuilt.cpp)")
     ap.add_argument("--seed", type=int, default=12345, help="packing generator seed")
     ap.add_argument("--solid-fraction", type=float, default=0.67)
     ap.add_argument("--dt", type=float, default=1e-6, help="time step [s], both models")
@@ -454,12 +519,22 @@ def main():
     ap.add_argument("--max-overlap-factor", type=float, default=0.0,
                     help="sintering maxOverlapFactor c_max (0 = never stops)")
     ap.add_argument("--timeout", type=int, default=600, help="seconds per run")
+    ap.add_argument("--variant", action="append", default=[], metavar="NAME=LIB[:LIB...]",
+                    help="other plugin libraries to load instead of the default one (e.g. a "
+                         "build with other compiler flags, see bench/profile.py); use it in "
+                         "--models as MODEL:NAME, e.g. sintering:O2")
     cfg = ap.parse_args()
     cfg.build = os.path.abspath(cfg.build)
     cfg.out = os.path.abspath(cfg.out)
     models = [m.strip() for m in cfg.models.split(",") if m.strip()]
+    cfg.variant_libs = parse_variants(ap, cfg.variant)
+    if any(m.endswith(":rebuilt") for m in models) and "rebuilt" not in cfg.variant_libs:
+        log("compiling the hertz control with the plugin's flags (bench/hertz_rebuilt.cpp)")
+        cfg.variant_libs["rebuilt"] = [os.path.join(cfg.build, "lib", "libliggghts_sinter.so"),
+                                       variants.build_hertz_rebuilt(cfg.build)]
     for m in models:
-        if m not in MODELS:
+        base, _, var = m.partition(":")
+        if base not in MODELS or (var and var not in cfg.variant_libs):
             ap.error("unknown model %r" % m)
     if "hertz" not in models:
         ap.error("the hertz baseline must be among --models")
@@ -481,7 +556,7 @@ def main():
     inputs = {}
     idir = os.path.join(cfg.out, "inputs")
     os.makedirs(idir, exist_ok=True)
-    for m in models:
+    for m in sorted(set(m.partition(":")[0] for m in models)):
         inputs[m] = os.path.join(idir, "in.%s" % m)
         write_input(inputs[m], cfg, m, data_file, scale)
 
@@ -499,7 +574,7 @@ def main():
         r = run_one(cfg, m, ranks, rep, inputs, cfg.out, cfg.particles, rmean)
         r["sequence"] = k
         rows.append(r)
-        log("  [%2d/%d] np=%d %-10s rep %d: %8.1f us/step (pair %8.1f, cpu %8.1f), "
+        log("  [%2d/%d] np=%d %-14s rep %d: %8.1f us/step (pair %8.1f, cpu %8.1f), "
             "neighbors %d, builds %d, sane: %s"
             % (k + 1, len(plan), ranks, m, rep, r["us_per_step"], r["pair_us_per_step"],
                r["cpu_us_per_step"], r["total_neighbors"], r["neighbor_builds"], r["sane"]))
@@ -523,6 +598,7 @@ def main():
         "note": "shared machine: other jobs ran concurrently; runs were interleaved",
         "build": cfg.build, "options": vars(cfg), "packing": pstats,
         "density_scale": scale, "bench_seconds": round(time.time() - t_start, 1),
+        "source": source_state(cfg),
     }
     with open(os.path.join(cfg.out, "meta.json"), "w") as f:
         json.dump(meta, f, indent=1, default=str)
