@@ -71,7 +71,10 @@ std::string bundledPlugin() {
 }
 
 void loadPlugins(const std::vector<std::string>& plugins) {
-  for (const std::string& file : plugins) {
+  for (std::string file : plugins) {
+    // dlopen() looks a name without '/' up in the library path, not in the
+    // working directory: "-plugin libX.so" means the file ./libX.so
+    if (file.find('/') == std::string::npos && access(file.c_str(), F_OK) == 0) file = "./" + file;
     if (!dlopen(file.c_str(), RTLD_NOW | RTLD_GLOBAL)) {
       fprintf(stderr, "liggghts-sinter: cannot load plugin %s: %s\n", file.c_str(), dlerror());
       exit(1);

@@ -143,7 +143,7 @@ void SinteringPropertyTable::checkWallType(int wallType) {
   std::ostringstream s;
   s << "the wall's atom type is " << wallType << ", but the sintering properties are defined for"
     << " atom types 1.." << ntypes_ << "; give the wall (or its mesh) one of these types";
-  error->one(FLERR, (std::string(caller_) + ": " + s.str()).c_str());
+  failOne(s.str());  // only ranks with this wall contact get here
 }
 
 // Finds the temperature source (sets temperatureVariable_ and

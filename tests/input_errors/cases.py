@@ -214,9 +214,7 @@ CASES = [
          set=dict(ELASTIC, youngsModulus="peratomtype 0 3e11")),
     case("elastic_youngsModulus_zero_named",  # what the message should say
          [PAIR_CALLER + "property youngsModulus for atom type 1 is 0", "must be > 0"],
-         set=dict(ELASTIC, youngsModulus="peratomtype 0 3e11"),
-         bug="weak message: 'youngsModulus must be > 0 and poissonsRatio in (-1, 0.5) for atom "
-             "types 1-2' names neither the offending property, nor its value, nor the atom type"),
+         set=dict(ELASTIC, youngsModulus="peratomtype 0 3e11")),
     case("elastic_poissonsRatio_half",
          [PAIR_CALLER, "poissonsRatio", "0.5", "atom type"],
          set=dict(ELASTIC, poissonsRatio="peratomtype 0.3 0.5")),
@@ -255,21 +253,15 @@ CASES = [
     case("temperature_twice_added_between_runs",
          [PAIR_CALLER + "the temperature is given twice"],
          drop=["sinteringTemperature"], extra=["variable sinteringTemperature equal 1500"],
-         between=["fix p_T all property/global sinteringTemperature scalar 1400"],
-         bug="connect() keeps temperatureVariable_ from the previous run, so refresh() never "
-             "calls readTemperature() again: the new fix is silently ignored"),
+         between=["fix p_T all property/global sinteringTemperature scalar 1400"]),
     case("temperature_variable_deleted_between_runs",
          [PAIR_CALLER + "the temperature is missing"],
          drop=["sinteringTemperature"], extra=["variable sinteringTemperature equal 1500"],
-         between=["variable sinteringTemperature delete"],
-         bug="stale variable index: the second run evaluates the deleted variable's old slot "
-             "(LIGGGHTS: 'Invalid syntax in variable formula')"),
+         between=["variable sinteringTemperature delete"]),
     case("temperature_variable_replaced_by_fix_between_runs", None,
          drop=["sinteringTemperature"], extra=["variable sinteringTemperature equal 1500"],
          between=["variable sinteringTemperature delete", "variable other equal 1",
-                  "fix p_T all property/global sinteringTemperature scalar 1400"],
-         bug="stale variable index: the second run takes variable 'other' (= 1) as the "
-             "temperature and ignores the fix (1400 K); it stops with 'at T = 1 K'"),
+                  "fix p_T all property/global sinteringTemperature scalar 1400"]),
     # the wall alone uses the sintering model (its table refreshes per wall contact)
     case("temperature_variable_goes_negative_wall_only",
          [WALL_CALLER + "sinteringTemperature is -500 K at step 2", "must be > 0"],
@@ -278,14 +270,11 @@ CASES = [
     case("temperature_variable_goes_negative_mesh_wall_rank1_np2",
          [WALL_CALLER + "sinteringTemperature is -500 K at step 2", "must be > 0"],
          drop=["sinteringTemperature"], extra=[RAMP_NEGATIVE], set=HERTZ, pair=HERTZ_PAIR,
-         wall=MESH_WALL.format(1), files=PLANE_RIGHT, np=2,
-         bug="hang under MPI, as below, with the wall contact on rank 1"),
+         wall=MESH_WALL.format(1), files=PLANE_RIGHT, np=2),
     case("temperature_variable_goes_negative_wall_only_np2",
          [WALL_CALLER + "sinteringTemperature is -500 K at step 2", "must be > 0"],
          drop=["sinteringTemperature"], extra=[RAMP_NEGATIVE], set=HERTZ, pair=HERTZ_PAIR,
-         wall=SINTER_WALL, np=2,
-         bug="hang under MPI: the wall table fails inside surfacesIntersect, on the rank with "
-             "the wall contact only; Error::all's MPI_Barrier waits for the other rank forever"),
+         wall=SINTER_WALL, np=2),
 
     # --- wrong style
     case("style_scalar_surfaceEnergy",
@@ -300,21 +289,15 @@ CASES = [
          route="direct", set={"diffusionParameter": "scalar 1e-20"}),
     case("style_peratomtypepair_sinteringTemperature",
          [PAIR_CALLER, "sinteringTemperature", "is defined"],
-         set={"sinteringTemperature": "peratomtypepair 2 1500 1500 1500 1500"},
-         bug="weak message: 'the temperature is missing' although sinteringTemperature is "
-             "defined, with the wrong style"),
+         set={"sinteringTemperature": "peratomtypepair 2 1500 1500 1500 1500"}),
     case("style_scalar_youngsModulus",
          [PAIR_CALLER + "property youngsModulus", "is defined"],
-         set=dict(ELASTIC, youngsModulus="scalar 2e11"),
-         bug="weak message: youngsModulus 'is missing' although it is defined, as a scalar"),
+         set=dict(ELASTIC, youngsModulus="scalar 2e11")),
 
     # --- the wall's atom type: LIGGGHTS checks primitive walls, not meshes
     case("mesh_wall_type_out_of_range",
          [WALL_CALLER + "the wall's atom type is 3", "atom types 1..2"],
-         wall=MESH_WALL.format(3), files=PLANE_LEFT,
-         bug="message lost: checkWallType() uses Error::one, which prints to the (block-buffered) "
-             "screen only and calls MPI_Abort without flushing: with stdout a pipe or a file "
-             "the run ends with exit 1 and no ERROR line, also none in the log file"),
+         wall=MESH_WALL.format(3), files=PLANE_LEFT),
     case("mesh_wall_type_out_of_range_rank1_np2",
          [WALL_CALLER + "the wall's atom type is 3", "atom types 1..2"],
          wall=MESH_WALL.format(3), files=PLANE_RIGHT, np=2),  # under mpirun the message survives

@@ -405,9 +405,7 @@ CHECKS = [
     ("launcher_plugin_env", launcher_plugin_env, None),
     ("launcher_default_plugin", launcher_default_plugin, None),
     ("launcher_missing_plugin", launcher_missing_plugin, None),
-    ("launcher_plugin_in_cwd", launcher_plugin_in_cwd,
-     "dlopen() searches the library path, not the working directory, for a name without '/': "
-     "'-plugin libX.so' fails with 'No such file or directory' although ./libX.so exists"),
+    ("launcher_plugin_in_cwd", launcher_plugin_in_cwd, None),
     ("launcher_passes_options", launcher_passes_options, None),
     ("launcher_exit_codes", launcher_exit_codes, None),
     ("launcher_builtin_identical", launcher_builtin_identical, None),
