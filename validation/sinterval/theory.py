@@ -13,14 +13,25 @@ import materials as mat
 
 TYPE_NAMES = {1: "Ni", 2: "Al2O3"}
 
+# CODATA 2018 exact values; R = N_A k_B exactly (tests/integration's
+# liggghts_run.R_GAS is the truncated 8.314462618, which the validation
+# resolves as a 1e-10 relative difference of Delta)
+K_BOLTZMANN = 1.380649e-23
+N_AVOGADRO = 6.02214076e23
+R_GAS = N_AVOGADRO * K_BOLTZMANN
+
 
 def pair_name(ti, tj):
     return "%s-%s" % (TYPE_NAMES[ti], TYPE_NAMES[tj])
 
 
 def delta_of(ti, tj, temperature=mat.T_REF):
-    """Delta of a type pair by the Arrhenius route (the inputs' default)."""
-    return float(mat.arrhenius_delta(ti, tj, temperature))
+    """Delta = Omega delta_b D_0b exp(-Q/(R T)) / (k_B T) of a type pair,
+    from the Arrhenius data of materials.py (the inputs' default route)."""
+    i, j = ti - 1, tj - 1
+    return (mat.ATOMIC_VOLUME[i][j] * mat.BOUNDARY_DIFFUSIVITY[i][j]
+            * math.exp(-mat.ACTIVATION_ENERGY[i][j] / (R_GAS * temperature))
+            / (K_BOLTZMANN * temperature))
 
 
 def gamma_of(ti, tj):
