@@ -175,6 +175,31 @@ double SinteringPropertyTable::readTemperature() {
   return scalarTemperature_;
 }
 
+// Properties of the route not taken are ignored; say so, since a user who
+// forgot `directDiffusion on` (or left it on) would otherwise not notice.
+void SinteringPropertyTable::warnAboutUnusedRoute() {
+  if (comm->me != 0) return;
+  std::vector<const char*> unused;
+  if (directDiffusion_) {
+    for (const sinter::ParameterSpec* spec :
+         {&sinter::param::boundaryDiffusivity, &sinter::param::activationEnergy,
+          &sinter::param::atomicVolume, &sinter::param::sinteringTemperature})
+      if (!definedStyleOf(spec->name).empty() ||
+          (spec == &sinter::param::sinteringTemperature &&
+           input->variable->find(const_cast<char*>(spec->name)) >= 0))
+        unused.push_back(spec->name);
+  } else if (!definedStyleOf(sinter::param::diffusionParameter.name).empty()) {
+    unused.push_back(sinter::param::diffusionParameter.name);
+  }
+  if (unused.empty()) return;
+  std::string names;
+  for (const char* n : unused) names += std::string(names.empty() ? "" : ", ") + n;
+  const std::string text = std::string(caller_) + ": " + names + (unused.size() > 1 ? " are" : " is") +
+                           " defined but ignored: directDiffusion is " +
+                           (directDiffusion_ ? "on (Delta given per pair)" : "off (Arrhenius route)");
+  error->warning(FLERR, text.c_str());
+}
+
 void SinteringPropertyTable::connect(bool directDiffusion) {
   directDiffusion_ = directDiffusion;
   ntypes_ = atom->ntypes;
@@ -185,6 +210,7 @@ void SinteringPropertyTable::connect(bool directDiffusion) {
   const std::vector<double> gamma = readPairMatrix(sinter::param::surfaceEnergy);
   const std::vector<double> eta = readPairMatrix(sinter::param::tangentialViscosity);
   const std::vector<double> cmax = readPairMatrix(sinter::param::maxOverlapFactor);
+  warnAboutUnusedRoute();
   std::vector<double> delta;
   if (directDiffusion_) {
     delta = readPairMatrix(sinter::param::diffusionParameter);

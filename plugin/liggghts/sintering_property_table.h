@@ -51,6 +51,7 @@ class SinteringPropertyTable : protected LAMMPS_NS::Pointers {
   std::vector<double> readPairMatrix(const sinter::ParameterSpec& spec);
   std::vector<double> readPerTypeVector(const sinter::ParameterSpec& spec);
   std::string definedStyleOf(const char* name);
+  void warnAboutUnusedRoute();
   double readTemperature();
   void refresh();
   void resolve(double temperature);
