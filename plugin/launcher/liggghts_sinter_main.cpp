@@ -96,6 +96,9 @@ void installSignalHandlers() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // LIGGGHTS' Error::one prints to the screen and calls MPI_Abort without a
+  // flush: with a block-buffered (piped) stdout the message would be lost.
+  setvbuf(stdout, nullptr, _IOLBF, 0);
   std::vector<std::string> plugins = takePluginOptions(argc, argv);
   if (const char* env = getenv("LIGGGHTS_PLUGINS")) {
     for (const std::string& p : splitColons(env)) plugins.push_back(p);

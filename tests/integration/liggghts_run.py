@@ -27,7 +27,8 @@ PROJECT = os.path.abspath(os.path.join(HERE, "..", ".."))
 
 # Physical constants, the same values as plugin/core/sintering_constants.h
 K_BOLTZMANN = 1.380649e-23   # J/K
-R_GAS = 8.314462618          # J/(mol K)
+AVOGADRO = 6.02214076e23     # 1/mol
+R_GAS = AVOGADRO * K_BOLTZMANN  # J/(mol K), exact as in the plugin
 
 
 # ---------------------------------------------------------------- paths ---

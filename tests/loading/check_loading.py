@@ -369,7 +369,9 @@ def launcher_builtin_identical(e):
               "hertz np 2: liggghts vs liggghts-sinter")
 
 
-ALLOWED_SYMBOL = re.compile(r"^std::")
+# members of namespace std, by the mangled name (the demangled one may start
+# with a return type, e.g. "void std::vector<...>::_M_realloc_insert<...>")
+ALLOWED_SYMBOL = re.compile(r"^_ZN?K?St")
 FORBIDDEN = re.compile(r"LIGGGHTS|LAMMPS_NS|ContactModels|NormalModel|TangentialModel|Granular|"
                        r"PairGran|FixWallGran|Sintering|sinter::")
 
@@ -386,7 +388,7 @@ def plugin_exports(e):
         parts = d.split(None, 2)
         kind, name = (parts[1], parts[2]) if len(parts) == 3 else (parts[0], parts[-1])
         weak = kind in ("W", "V", "w", "v")
-        if not (weak and ALLOWED_SYMBOL.match(name)) or FORBIDDEN.search(name):
+        if not (weak and ALLOWED_SYMBOL.match(r.split()[-1])) or FORBIDDEN.search(name):
             bad.append("%s %s  (%s)" % (kind, name[:160], r.split()[-1][:80]))
     print("%d defined dynamic symbols" % len(raw))
     for d in dem:
