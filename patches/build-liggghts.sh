@@ -1,0 +1,283 @@
+#!/usr/bin/env bash
+# Builds LIGGGHTS-PUBLIC 3.8.0 from Debian's orig tarball with the patches in
+# this folder and the sintering models compiled in, and reports where the
+# binary is. Safe to rerun: an up-to-date tree is reused and only what changed
+# is recompiled. See patches/README.md.
+#
+#   patches/build-liggghts.sh [options]
+#     --build-dir DIR  tree, build and download cache (default: <project>/build-liggghts)
+#     --tarball FILE   use this liggghts_3.8.0+repack1.orig.tar.xz instead of
+#                      fetching it with apt-get source (also: $SINTER_LIGGGHTS_TARBALL)
+#     --jobs N         parallel compile jobs (default: nproc)
+#     --no-models      without the sintering models (GCC 12 fixes, CMake and
+#                      the plugin command only): a binary to `plugin load` into
+#     --no-deps        do not install missing Debian packages
+#     --fresh          discard an existing tree and build from scratch
+#
+# On success the last lines are
+#   LIGGGHTS binary:  DIR/build/liggghts
+#   LIGGGHTS library: DIR/build/libliggghts.so.3
+# and DIR/liggghts-build.env holds the same paths and the timings as shell
+# variables.
+set -euo pipefail
+
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+ROOT="$(cd "$HERE/.." && pwd)"
+
+# The one upstream version the patches are written against.
+TARBALL_NAME="liggghts_3.8.0+repack1.orig.tar.xz"
+TARBALL_SHA256="c18721d9a870c5170f03b91e4f1ffe13335c66ed1f0ff2c64ebd3be91c37867a"
+TREE_NAME="LIGGGHTS-PUBLIC-3.8.0"
+SOURCE_PACKAGE="liggghts"
+
+# Debian packages the build needs (no VTK: see patches/README.md).
+PACKAGES=(build-essential cmake libopenmpi-dev openmpi-bin libjpeg-dev xz-utils patch)
+
+BUILD_DIR="$ROOT/build-liggghts"
+TARBALL="${SINTER_LIGGGHTS_TARBALL:-}"
+JOBS="$(nproc)"
+MODELS=1
+DEPS=1
+FRESH=0
+
+say() { printf '[build-liggghts] %s\n' "$*"; }
+die() { printf '[build-liggghts] ERROR: %s\n' "$*" >&2; exit 1; }
+
+while (($#)); do
+  case "$1" in
+    --build-dir) BUILD_DIR="$2"; shift 2 ;;
+    --tarball) TARBALL="$2"; shift 2 ;;
+    --jobs) JOBS="$2"; shift 2 ;;
+    --no-models) MODELS=0; shift ;;
+    --no-deps) DEPS=0; shift ;;
+    --fresh) FRESH=1; shift ;;
+    -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) die "unknown option '$1' (try --help)" ;;
+  esac
+done
+
+mkdir -p "$BUILD_DIR"
+BUILD_DIR="$(cd "$BUILD_DIR" && pwd)"
+TREE="$BUILD_DIR/$TREE_NAME"
+CMAKE_DIR="$BUILD_DIR/build"
+DOWNLOAD_DIR="$BUILD_DIR/download"
+
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+
+# --- Debian packages -------------------------------------------------------
+install_packages() {
+  local missing=()
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]})); then
+    say "installing: ${missing[*]}"
+    $SUDO apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  fi
+}
+
+# --- the orig tarball through apt ------------------------------------------
+# Adds a deb-src entry for the running release's main component unless one
+# exists, then lets apt fetch (and check against the signed index) the orig
+# tarball. Idempotent.
+ensure_deb_src() {
+  known() { apt-cache showsrc "$SOURCE_PACKAGE" 2>/dev/null | grep -q '^Package:'; }
+  known && return
+  local codename file=/etc/apt/sources.list.d/liggghts-src.sources
+  codename="$(. /etc/os-release && echo "${VERSION_CODENAME:-bookworm}")"
+  # Some deb-src entry exists (one-line or deb822 format): its index may
+  # just not be downloaded yet.
+  if grep -rhsqE '^[[:space:]]*(deb-src[[:space:]]|Types:.*deb-src)' /etc/apt/sources.list /etc/apt/sources.list.d/; then
+    say "apt-get update (source indexes)"
+    $SUDO apt-get update -qq
+    known && return
+  fi
+  if [ ! -f "$file" ]; then
+    say "adding a deb-src entry for $codename main ($file)"
+    printf 'Types: deb-src\nURIs: http://deb.debian.org/debian\nSuites: %s\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
+      "$codename" | $SUDO tee "$file" >/dev/null
+  fi
+  say "apt-get update (source indexes)"
+  $SUDO apt-get update -qq
+  known || die "apt knows no source package '$SOURCE_PACKAGE' even with a deb-src entry for $codename main"
+}
+
+fetch_tarball() {
+  local cached="$DOWNLOAD_DIR/$TARBALL_NAME"
+  if [ -n "$TARBALL" ]; then
+    [ -f "$TARBALL" ] || die "no such tarball: $TARBALL"
+    echo "$(cd "$(dirname "$TARBALL")" && pwd)/$(basename "$TARBALL")"
+    return
+  fi
+  if [ -f "$cached" ]; then
+    echo "$cached"
+    return
+  fi
+  ensure_deb_src >&2
+  mkdir -p "$DOWNLOAD_DIR"
+  # apt downloads as the unprivileged _apt user: give it a directory it may
+  # write to, else it warns and downloads unsandboxed as root.
+  local tmp
+  tmp="$(mktemp -d)"
+  if [ "$(id -u)" -eq 0 ] && id _apt >/dev/null 2>&1; then
+    chown _apt "$tmp"
+  fi
+  say "apt-get source --tar-only --download-only $SOURCE_PACKAGE" >&2
+  (cd "$tmp" && apt-get source --tar-only --download-only -qq "$SOURCE_PACKAGE" >&2)
+  [ -f "$tmp/$TARBALL_NAME" ] ||
+    die "apt-get source did not give $TARBALL_NAME (got: $(ls "$tmp" | tr '\n' ' ')); the patches are for 3.8.0+repack1"
+  mv "$tmp/$TARBALL_NAME" "$cached"
+  rm -rf "$tmp"
+  echo "$cached"
+}
+
+# --- the patched tree -------------------------------------------------------
+patch_list() {
+  local p
+  for p in "$HERE"/[0-9][0-9][0-9][0-9]-*.patch; do
+    if ((MODELS == 0)) && grep -q '^X-Needs-Models: yes' "$p"; then continue; fi
+    echo "$p"
+  done
+}
+
+# Model sources: the plugin's two model headers, the property table they
+# use, and every project header these include (transitively), nothing else.
+# register_sintering_styles.cpp, rejected_combinations.* and
+# liggghts_abi_guard.h are for the plugin route only.
+model_files() {
+  local queue=("$ROOT/plugin/liggghts/normal_model_sintering.h"
+               "$ROOT/plugin/liggghts/tangential_model_sintering.h"
+               "$ROOT/plugin/liggghts/sintering_property_table.h"
+               "$ROOT/plugin/liggghts/sintering_property_table.cpp")
+  local -A seen=()
+  local f inc dir
+  while ((${#queue[@]})); do
+    f="${queue[0]}"
+    queue=("${queue[@]:1}")
+    [ -n "${seen[$f]:-}" ] && continue
+    seen[$f]=1
+    echo "$f"
+    for inc in $(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$f"); do
+      for dir in "$ROOT/plugin/liggghts" "$ROOT/plugin/core"; do
+        if [ -f "$dir/$inc" ]; then queue+=("$dir/$inc"); break; fi
+      done
+    done
+  done
+}
+
+tree_stamp() {
+  {
+    echo "tarball $(sha256sum < "$1" | cut -d' ' -f1)"
+    echo "models $MODELS"
+    local p
+    for p in $(patch_list); do echo "$(basename "$p") $(sha256sum < "$p" | cut -d' ' -f1)"; done
+  } | sha256sum | cut -d' ' -f1
+}
+
+prepare_tree() {
+  local tarball="$1" stamp
+  stamp="$(tree_stamp "$tarball")"
+  if ((FRESH == 0)) && [ -d "$TREE" ] && [ "$(cat "$BUILD_DIR/tree.stamp" 2>/dev/null)" = "$stamp" ]; then
+    say "reusing the patched tree $TREE"
+    return
+  fi
+  local sum
+  sum="$(sha256sum < "$tarball" | cut -d' ' -f1)"
+  [ "$sum" = "$TARBALL_SHA256" ] ||
+    die "$tarball has sha256 $sum, expected $TARBALL_SHA256 ($TARBALL_NAME)"
+  say "extracting $(basename "$tarball") into $BUILD_DIR"
+  rm -rf "$TREE" "$CMAKE_DIR" "$BUILD_DIR/tree.stamp" "$BUILD_DIR/models.list"
+  tar -xJf "$tarball" -C "$BUILD_DIR"
+  [ -d "$TREE/src" ] || die "the tarball has no $TREE_NAME/src"
+  local p
+  for p in $(patch_list); do
+    say "applying $(basename "$p")"
+    patch -p1 --forward --batch --quiet --no-backup-if-mismatch -d "$TREE" < "$p" ||
+      die "$(basename "$p") does not apply to the pristine tree"
+  done
+  echo "$stamp" > "$BUILD_DIR/tree.stamp"
+}
+
+# Copies the model sources into src/, touching only files whose content
+# changed (so that a rerun recompiles only what depends on them), and
+# removes files an earlier run copied that are no longer part of the models.
+copy_models() {
+  local list="$BUILD_DIR/models.list" new=() f name
+  if ((MODELS)); then
+    while read -r f; do
+      name="$(basename "$f")"
+      new+=("$name")
+      if ! cmp -s "$f" "$TREE/src/$name"; then
+        say "copying $name into src/"
+        cp "$f" "$TREE/src/$name"
+      fi
+    done < <(model_files)
+  fi
+  if [ -f "$list" ]; then
+    while read -r name; do
+      [[ " ${new[*]:-} " == *" $name "* ]] || { say "removing stale $name"; rm -f "$TREE/src/$name"; }
+    done < "$list"
+  fi
+  printf '%s\n' "${new[@]:-}" | sed '/^$/d' > "$list"
+}
+
+# --- main ----------------------------------------------------------------
+((DEPS)) && install_packages "${PACKAGES[@]}"
+tarball="$(fetch_tarball)"
+prepare_tree "$tarball"
+copy_models
+
+seconds() { date +%s.%N; }
+elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.0f", b - a }'; }
+
+# LIGGGHTS' own header generation (the CMake build reruns it too; doing it
+# here first gives its time separately). `models` writes
+# style_contact_model.whitelist on its first run (a few minutes) and reuses
+# it later; style_contact_model_user.whitelist adds the sintering entry.
+say "Make.sh style + Make.sh models"
+t0="$(seconds)"
+(cd "$TREE/src" && nice sh Make.sh style >/dev/null && nice sh Make.sh models >/dev/null)
+t1="$(seconds)"
+MODELS_SECONDS="$(elapsed "$t0" "$t1")"
+say "Make.sh style + models took ${MODELS_SECONDS} s"
+if ((MODELS)); then
+  grep -q 'GRAN_MODEL(SINTERING, TANGENTIAL_SINTERING' "$TREE/src/style_contact_model.h" ||
+    die "style_contact_model.h lacks the sintering combination (whitelist patch missing?)"
+fi
+
+say "cmake configure ($CMAKE_DIR)"
+cmake -S "$TREE/src" -B "$CMAKE_DIR" -Wno-dev \
+  -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
+  -DLIGGGHTS_WITH_VTK=OFF -DLIGGGHTS_WITH_JPEG=ON >"$BUILD_DIR/cmake-configure.log" 2>&1 ||
+  { tail -n 30 "$BUILD_DIR/cmake-configure.log" >&2; die "cmake configure failed (log: $BUILD_DIR/cmake-configure.log)"; }
+
+say "compiling with $JOBS jobs (log: $BUILD_DIR/build.log)"
+t0="$(seconds)"
+if ! nice cmake --build "$CMAKE_DIR" --target liggghts_bin -j "$JOBS" >"$BUILD_DIR/build.log" 2>&1; then
+  grep -E 'error|Error' "$BUILD_DIR/build.log" | head -n 30 >&2
+  die "the LIGGGHTS build failed (log: $BUILD_DIR/build.log)"
+fi
+t1="$(seconds)"
+COMPILE_SECONDS="$(elapsed "$t0" "$t1")"
+
+BINARY="$CMAKE_DIR/liggghts"
+LIBRARY="$CMAKE_DIR/libliggghts.so.3"
+[ -x "$BINARY" ] || die "no binary at $BINARY"
+[ -f "$LIBRARY" ] || die "no library at $LIBRARY"
+
+cat > "$BUILD_DIR/liggghts-build.env" <<EOF
+# written by patches/build-liggghts.sh
+LIGGGHTS_SOURCE_DIR=$TREE/src
+LIGGGHTS_BUILD_DIR=$CMAKE_DIR
+LIGGGHTS_BINARY=$BINARY
+LIGGGHTS_LIBRARY=$LIBRARY
+LIGGGHTS_WITH_MODELS=$MODELS
+MAKE_SH_MODELS_SECONDS=$MODELS_SECONDS
+COMPILE_SECONDS=$COMPILE_SECONDS
+EOF
+
+say "compile took ${COMPILE_SECONDS} s"
+say "LIGGGHTS binary:  $BINARY"
+say "LIGGGHTS library: $LIBRARY"

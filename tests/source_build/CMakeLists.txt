@@ -1,0 +1,75 @@
+# The source-build route (issue 5): patches/build-liggghts.sh builds
+# LIGGGHTS 3.8.0 from Debian's orig tarball with the patches and the
+# sintering models compiled in; these cases check that build against the
+# plugin route. All in the long suite: the first build takes about ten
+# minutes on 2 cores; later runs reuse the tree and recompile only what
+# changed (a few seconds).
+#
+# Cache variables:
+#   SINTER_SOURCE_BUILD_DIR  where the tree, the build and the downloaded
+#                            tarball live (default: in this build directory)
+#   SINTER_LIGGGHTS_TARBALL  use this liggghts_3.8.0+repack1.orig.tar.xz
+#                            instead of fetching it with apt-get source
+#   SINTER_SOURCE_BUILD_JOBS compile jobs (default: all cores)
+include(ProcessorCount)
+ProcessorCount(_sinter_cores)
+if(_sinter_cores LESS 1)
+  set(_sinter_cores 2)
+endif()
+set(SINTER_SOURCE_BUILD_DIR "${CMAKE_CURRENT_BINARY_DIR}/liggghts" CACHE PATH
+    "Tree, build and download cache of the LIGGGHTS source build")
+set(SINTER_LIGGGHTS_TARBALL "" CACHE FILEPATH
+    "Orig tarball for the source build (empty: apt-get source)")
+set(SINTER_SOURCE_BUILD_JOBS ${_sinter_cores} CACHE STRING "Compile jobs of the source build")
+
+set(_sb_script "${PROJECT_SOURCE_DIR}/patches/build-liggghts.sh")
+set(_sb_driver "${CMAKE_CURRENT_SOURCE_DIR}/source_build_test.py")
+set(_sb_binary "${SINTER_SOURCE_BUILD_DIR}/build/liggghts")
+set(_sb_work "${CMAKE_CURRENT_BINARY_DIR}/runs")
+set(_sb_args --build-dir "${SINTER_SOURCE_BUILD_DIR}" --jobs ${SINTER_SOURCE_BUILD_JOBS})
+if(SINTER_LIGGGHTS_TARBALL)
+  list(APPEND _sb_args --tarball "${SINTER_LIGGGHTS_TARBALL}")
+endif()
+
+# 1. fetch, patch and build (reused when up to date)
+add_test(NAME source_build.build COMMAND bash "${_sb_script}" ${_sb_args})
+set_tests_properties(source_build.build PROPERTIES
+  LABELS long TIMEOUT 2400 PROCESSORS ${SINTER_SOURCE_BUILD_JOBS}
+  FIXTURES_SETUP sinter_source_tree)
+
+# 2. the patched tree's struct layouts are the ones the plugin was built for
+add_test(NAME source_build.abi
+  COMMAND ${SINTER_PYTHON} "${_sb_driver}" abi
+    --tree-build "${SINTER_SOURCE_BUILD_DIR}/build"
+    --expect-fix-wall-gran ${SINTER_SIZEOF_FIX_WALL_GRAN}
+    --expect-pair-gran-proxy ${SINTER_SIZEOF_PAIR_GRAN_PROXY})
+set_tests_properties(source_build.abi PROPERTIES
+  LABELS long TIMEOUT 300
+  FIXTURES_REQUIRED sinter_source_tree FIXTURES_SETUP sinter_source_abi)
+
+# 3. in-tree models vs the plugin route: bit-identical or within 1e-12
+foreach(case_np two_particle:1 packing:1 packing:2)
+  string(REPLACE ":" ";" _cn "${case_np}")
+  list(GET _cn 0 _case)
+  list(GET _cn 1 _np)
+  set(_name source_build.compare_${_case})
+  if(_np GREATER 1)
+    set(_name ${_name}_np${_np})
+  endif()
+  add_test(NAME ${_name}
+    COMMAND ${SINTER_PYTHON} "${_sb_driver}" compare
+      --tree-binary "${_sb_binary}" --launcher "${SINTER_LAUNCHER}"
+      --case ${_case} --np ${_np} --rtol 1e-12 --workdir "${_sb_work}")
+  set_tests_properties(${_name} PROPERTIES
+    LABELS long TIMEOUT 600 PROCESSORS ${_np}
+    FIXTURES_REQUIRED sinter_source_tree)
+endforeach()
+
+# 4. `plugin load` of the plugin library into the patched binary
+add_test(NAME source_build.plugin_load
+  COMMAND ${SINTER_PYTHON} "${_sb_driver}" plugin-load
+    --tree-binary "${_sb_binary}" --plugin "${SINTER_PLUGIN}"
+    --np 2 --rtol 1e-12 --workdir "${_sb_work}")
+set_tests_properties(source_build.plugin_load PROPERTIES
+  LABELS long TIMEOUT 900 PROCESSORS 2
+  FIXTURES_REQUIRED "sinter_source_tree;sinter_source_abi")

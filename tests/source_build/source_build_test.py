@@ -1,0 +1,308 @@
+#!/usr/bin/python3
+"""Checks of the LIGGGHTS source build made by patches/build-liggghts.sh.
+
+  abi          the patched tree's FixWallGran/PairGranProxy sizes, compiled
+               with the tree's own flags, equal the ones the plugin was
+               configured for (so the plugin may be loaded into it)
+  compare      the in-tree binary (models compiled in) and the plugin route
+               (liggghts-sinter + libliggghts_sinter.so on Debian's library)
+               give the same results for one input
+  plugin-load  `plugin load` of the plugin library into the patched binary:
+               it loads, replaces the built-in sintering styles (with
+               LIGGGHTS' "Style collision" warnings), really runs, and the
+               error paths work
+
+Each prints what it measured; exit status 0 means passed.
+"""
+import argparse
+import json
+import os
+import re
+import shlex
+import signal
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+INPUTS = {"two_particle": os.path.join(HERE, "in.two_particle"),
+          "packing": os.path.join(HERE, "in.packing")}
+MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+           "OMPI_MCA_rmaps_base_oversubscribe": "1"}
+
+
+def fail(msg):
+    print("FAIL: " + msg)
+    sys.exit(1)
+
+
+def run_liggghts(binary, input_text, workdir, tag, np=1, timeout=600):
+    """Runs one input; returns (returncode, stdout, stderr, dump path)."""
+    os.makedirs(workdir, exist_ok=True)
+    infile = os.path.join(workdir, "in." + tag)
+    dump = os.path.join(workdir, "dump." + tag)
+    log = os.path.join(workdir, "log." + tag)
+    with open(infile, "w") as f:
+        f.write(input_text)
+    if os.path.exists(dump):
+        os.remove(dump)
+    # line-buffered, so that nothing is lost when an error ends the run
+    # through MPI_Abort
+    cmd = ["stdbuf", "-oL", binary, "-in", infile, "-var", "out", dump, "-log", log]
+    if np > 1:
+        cmd = ["mpirun", "-np", str(np)] + cmd
+    env = dict(os.environ, **MPI_ENV)
+    # LIGGGHTS catches SIGTERM: a time limit has to use SIGKILL, on the group
+    proc = subprocess.Popen(cmd, cwd=workdir, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        out, err = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, err = proc.communicate()
+        fail("%s timed out after %d s: %s" % (tag, timeout, " ".join(cmd)))
+    with open(os.path.join(workdir, "screen." + tag), "w") as f:
+        f.write(out)
+    with open(os.path.join(workdir, "stderr." + tag), "w") as f:
+        f.write(err)
+    return proc.returncode, out, err, dump
+
+
+def read_dump(path):
+    """All frames of a dump custom file: list of (step, rows), rows sorted by id."""
+    frames = []
+    with open(path) as f:
+        lines = f.read().splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: TIMESTEP"):
+            step = int(lines[i + 1])
+            n = int(lines[i + 3])
+            j = i + 4
+            while not lines[j].startswith("ITEM: ATOMS"):
+                j += 1
+            rows = [lines[j + 1 + k].split() for k in range(n)]
+            rows.sort(key=lambda r: int(r[0]))
+            frames.append((step, rows))
+            i = j + 1 + n
+        else:
+            i += 1
+    return frames
+
+
+def compare_dumps(a_path, b_path):
+    """Max relative difference over all frames and values; also whether the
+    files agree bit for bit (the dumps print %.17g: round-trip exact)."""
+    a, b = read_dump(a_path), read_dump(b_path)
+    if [s for s, _ in a] != [s for s, _ in b]:
+        fail("different dump steps: %s vs %s" % ([s for s, _ in a], [s for s, _ in b]))
+    worst = 0.0
+    identical = True
+    values = 0
+    for (step, ra), (_, rb) in zip(a, b):
+        if [r[:2] for r in ra] != [r[:2] for r in rb]:
+            fail("step %d: different atoms (ids/types)" % step)
+        ncol = len(ra[0]) if ra else 0
+        for c in range(2, ncol):
+            xa = [float(r[c]) for r in ra]
+            xb = [float(r[c]) for r in rb]
+            scale = max([abs(v) for v in xa + xb] + [0.0])
+            for u, v in zip(xa, xb):
+                values += 1
+                if u != v:
+                    identical = False
+                    # relative to the value, but not below 1e-6 of the
+                    # column's magnitude (values that are zero up to rounding)
+                    den = max(abs(u), abs(v), 1e-6 * scale)
+                    worst = max(worst, abs(u - v) / den if den > 0 else 0.0)
+    return {"frames": len(a), "values": values, "bit_identical": identical,
+            "max_rel_diff": worst}
+
+
+# ---------------------------------------------------------------------------
+def cmd_abi(args):
+    db = os.path.join(args.tree_build, "compile_commands.json")
+    with open(db) as f:
+        entries = json.load(f)
+    entry = next((e for e in entries if e["file"].endswith("/pair_gran.cpp")), None)
+    if entry is None:
+        fail("pair_gran.cpp not in %s" % db)
+    argv = entry["arguments"] if "arguments" in entry else shlex.split(entry["command"])
+    # the tree's own compiler, defines, include paths and flags; our source
+    compile_args = []
+    skip = False
+    for a in argv:
+        if skip:
+            skip = False
+            continue
+        if a in ("-o", "-c", "-MF", "-MT"):
+            skip = a != "-c"
+            continue
+        if a.endswith("pair_gran.cpp") or a in ("-MD",):
+            continue
+        compile_args.append(a)
+    src_dir = os.path.dirname(entry["file"])
+    with tempfile.TemporaryDirectory() as tmp:
+        probe = os.path.join(tmp, "probe.cpp")
+        with open(probe, "w") as f:
+            f.write('#include <cstdio>\n#include "fix_wall_gran.h"\n#include "lmptype.h"\n'
+                    '#include "pair_gran_proxy.h"\nint main() { std::printf("%zu %zu %zu\\n", '
+                    'sizeof(LAMMPS_NS::FixWallGran), sizeof(LAMMPS_NS::PairGranProxy), '
+                    'sizeof(LAMMPS_NS::bigint)); }\n')
+        exe = os.path.join(tmp, "probe")
+        # Open MPI's C++ bindings in mpi.h need its libraries at link time
+        link = subprocess.run(["mpicxx", "--showme:link"], capture_output=True, text=True)
+        link_args = shlex.split(link.stdout) if link.returncode == 0 else []
+        cc = subprocess.run(compile_args + ["-I" + src_dir, probe, "-o", exe] + link_args,
+                            cwd=entry["directory"], capture_output=True, text=True)
+        if cc.returncode != 0:
+            fail("probe does not compile:\n" + cc.stderr[-3000:])
+        sizes = subprocess.run([exe], capture_output=True, text=True, check=True).stdout.split()
+    fwg, pgp, bigint = (int(s) for s in sizes)
+    defines = sorted(a for a in compile_args if a.startswith("-D"))
+    print("patched tree: sizeof(FixWallGran) = %d, sizeof(PairGranProxy) = %d, "
+          "sizeof(bigint) = %d; defines %s" % (fwg, pgp, bigint, " ".join(defines)))
+    print("plugin configured for: FixWallGran %d, PairGranProxy %d"
+          % (args.expect_fix_wall_gran, args.expect_pair_gran_proxy))
+    if (fwg, pgp, bigint) != (args.expect_fix_wall_gran, args.expect_pair_gran_proxy, 8):
+        fail("struct layouts differ: the plugin must not be loaded into this build")
+    print("PASS: layouts match")
+
+
+def cmd_compare(args):
+    text = open(INPUTS[args.case]).read()
+    work = os.path.join(args.workdir, "%s_np%d" % (args.case, args.np))
+    rc, out, err, tree_dump = run_liggghts(args.tree_binary, text, work, "in_tree", args.np)
+    if rc != 0:
+        fail("in-tree run failed (%d):\n%s\n%s" % (rc, out[-2000:], err[-2000:]))
+    if "Loaded plugin" in out or "liggghts_sinter" in out:
+        fail("in-tree run loaded a plugin")
+    rc, out, err, plugin_dump = run_liggghts(args.launcher, text, work, "plugin_route", args.np)
+    if rc != 0:
+        fail("plugin-route run failed (%d):\n%s\n%s" % (rc, out[-2000:], err[-2000:]))
+    r = compare_dumps(tree_dump, plugin_dump)
+    r.update(case=args.case, np=args.np)
+    print("in-tree vs plugin route: " + json.dumps(r))
+    if not r["bit_identical"] and r["max_rel_diff"] > args.rtol:
+        fail("max relative difference %.3g > %.3g" % (r["max_rel_diff"], args.rtol))
+    print("PASS: %s" % ("bit-identical" if r["bit_identical"] else
+                        "max relative difference %.3g <= %.3g" % (r["max_rel_diff"], args.rtol)))
+
+
+def cmd_plugin_load(args):
+    plugin = os.path.abspath(args.plugin)
+    work = os.path.join(args.workdir, "plugin_load")
+    two = open(INPUTS["two_particle"]).read()
+    pack = open(INPUTS["packing"]).read()
+    load = "plugin load %s\nplugin list\n" % plugin
+    results = {}
+
+    # 1. reference: the in-tree models, no plugin
+    rc, out, err, ref_two = run_liggghts(args.tree_binary, two, work, "ref_two")
+    if rc != 0:
+        fail("in-tree reference run failed:\n" + out[-2000:])
+
+    # 2. load the plugin and run: it replaces the built-in sintering styles
+    rc, out, err, dump = run_liggghts(args.tree_binary, load + two, work, "load_two")
+    if rc != 0:
+        fail("run with plugin load failed (%d):\n%s\n%s" % (rc, out[-3000:], err[-3000:]))
+    # the model names are built in with the same ids, so only styles are new
+    if not re.search(r"Loaded plugin .*libliggghts_sinter\.so: \d+ granular pair style\(s\), "
+                     r"\d+ granular wall style\(s\)", out):
+        fail("no 'Loaded plugin' report of the styles it added:\n" + out[:3000])
+    if "Loaded plugins: 1" not in out:
+        fail("plugin list does not show the plugin")
+    if not re.search(r"replaced built-in granular styles.*\n\s*pair_style gran model sintering "
+                     r"tangential sintering\n\s*fix wall/gran model sintering tangential sintering",
+                     out):
+        fail("no warning that the plugin replaced the built-in sintering pair style:\n" + out[:3000])
+    collisions = [l for l in err.splitlines() if "Style collision" in l]
+    if len(collisions) != 2:
+        fail("expected 2 'Style collision' lines (pair and wall style) on stderr, got %d:\n%s"
+             % (len(collisions), err[-2000:]))
+    r = compare_dumps(ref_two, dump)
+    print("plugin loaded into the in-tree binary vs in-tree models: " + json.dumps(r))
+    if not r["bit_identical"] and r["max_rel_diff"] > args.rtol:
+        fail("results differ by %.3g" % r["max_rel_diff"])
+    results["two_particle"] = r
+    added = re.search(r"Loaded plugin [^\n]*", out).group(0)
+    print("  " + added)
+    print("  stderr: %s (x%d)" % (collisions[0].strip(), len(collisions)))
+
+    # 3. the plugin's code is what the factory now uses: its rejection
+    #    creator for 'sintering + tangential history' (a combination the
+    #    in-tree build runs through the generic path) stops the run with the
+    #    plugin's own message, which the binary alone never prints
+    other = two.replace("pair_style      gran model sintering tangential sintering",
+                        "pair_style      gran model sintering tangential history")
+    if other == two:
+        fail("could not rewrite the pair_style line")
+    rc, out, err, _ = run_liggghts(args.tree_binary, other, work, "other_without")
+    if "not provided by the sintering plugin" in out + err:
+        fail("the binary alone printed the plugin's message")
+    generic = "not located in any whitelist" in out + err
+    rc, out, err, _ = run_liggghts(args.tree_binary, load + other, work, "other_with")
+    if rc == 0 or "is not provided by the sintering plugin" not in out + err:
+        fail("with the plugin loaded, 'tangential history' was not rejected by the plugin:\n"
+             + out[-2000:])
+    print("  plugin's rejection of 'model sintering tangential history' is active "
+          "(without the plugin the binary %s)" %
+          ("uses LIGGGHTS' generic path" if generic else "does not print it"))
+
+    # 4. error paths and a second load
+    rc, out, err, _ = run_liggghts(args.tree_binary, "plugin load /nonexistent/libnothing.so\n",
+                                   work, "missing")
+    if rc == 0 or "plugin load: cannot load /nonexistent/libnothing.so" not in out:
+        fail("loading a missing file did not fail cleanly:\n" + out[-1500:])
+    rc, out, err, _ = run_liggghts(args.tree_binary, "plugin frobnicate\n", work, "illegal")
+    if rc == 0 or "Illegal plugin command" not in out:
+        fail("an illegal plugin command was accepted")
+    rc, out, err, _ = run_liggghts(args.tree_binary, load + "plugin load %s\n" % plugin + two,
+                                   work, "twice")
+    if rc != 0 or "is already loaded" not in out or "Loaded plugins: 1" not in out:
+        fail("loading twice misbehaved:\n" + out[-2000:])
+    print("  missing file, illegal subcommand and a second load behave")
+
+    # 5. under MPI: every rank loads it; same result as the in-tree models
+    if args.np > 1:
+        rc, out, err, ref = run_liggghts(args.tree_binary, pack, work, "ref_pack", args.np)
+        if rc != 0:
+            fail("in-tree packing run failed:\n" + out[-2000:])
+        rc, out, err, dump = run_liggghts(args.tree_binary, load + pack, work, "load_pack", args.np)
+        if rc != 0 or "Loaded plugin" not in out:
+            fail("packing with plugin load on %d ranks failed:\n%s\n%s"
+                 % (args.np, out[-2000:], err[-2000:]))
+        r = compare_dumps(ref, dump)
+        print("packing on %d ranks, plugin loaded vs in-tree models: %s" % (args.np, json.dumps(r)))
+        if not r["bit_identical"] and r["max_rel_diff"] > args.rtol:
+            fail("results differ by %.3g" % r["max_rel_diff"])
+        results["packing_np%d" % args.np] = r
+    print("PASS: plugin load works in the patched binary")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    a = sub.add_parser("abi")
+    a.add_argument("--tree-build", required=True, help="the LIGGGHTS CMake build directory")
+    a.add_argument("--expect-fix-wall-gran", type=int, required=True)
+    a.add_argument("--expect-pair-gran-proxy", type=int, required=True)
+    c = sub.add_parser("compare")
+    c.add_argument("--tree-binary", required=True)
+    c.add_argument("--launcher", required=True)
+    c.add_argument("--case", choices=sorted(INPUTS), required=True)
+    c.add_argument("--np", type=int, default=1)
+    c.add_argument("--rtol", type=float, default=1e-12)
+    c.add_argument("--workdir", required=True)
+    p = sub.add_parser("plugin-load")
+    p.add_argument("--tree-binary", required=True)
+    p.add_argument("--plugin", required=True)
+    p.add_argument("--np", type=int, default=2)
+    p.add_argument("--rtol", type=float, default=1e-12)
+    p.add_argument("--workdir", required=True)
+    args = ap.parse_args()
+    {"abi": cmd_abi, "compare": cmd_compare, "plugin-load": cmd_plugin_load}[args.cmd](args)
+
+
+if __name__ == "__main__":
+    main()
