@@ -218,14 +218,16 @@ void FixSinterImplicit::assemble() {
       vc.j = j;
       vc.jOwned = j < nlocal;
       for (int k = 0; k < 3; ++k) vc.n[k] = d[k] / r;
-      vc.etaN = c.normalViscosity;
-      if (c.sinteringEnded)  // elastic neck: F = -k (xi - xi_max), made implicit in x
-        vc.etaN += dt * sinter::neckStiffness(law.effectiveModulus, std::sqrt(c.neckRadiusSq));
+      // elastic neck beyond the end of sintering: F = -k (xi - xi_max), made
+      // implicit in the position as well (dt k joins eta_n)
+      const double k =
+          c.sinteringEnded ? sinter::neckStiffness(law.effectiveModulus, std::sqrt(c.neckRadiusSq)) : 0.0;
+      vc.etaN = c.normalViscosity + dt * k;
       vc.etaT = c.tangentialViscosity;
       vc.ci = ri - 0.5 * overlap;
       vc.cj = rj - 0.5 * overlap;
       network_.addContact(vc);
-      geometry_.push_back(ContactGeometry{radsum, 2.0 * rStar, overlap});
+      geometry_.push_back(ContactGeometry{radsum, 2.0 * rStar, overlap, c.normalViscosity, k});
     }
   }
 }
@@ -252,7 +254,20 @@ sinter::implicit::PcgResult FixSinterImplicit::solve() {
 
   assemble();
   network_.diagonalBlocks(blocks_);
-  if (!preconditioner_.build(preconditionerKind_, nd, blocks_))
+  useCholesky_ = false;
+  if (preconditionerKind_ == sinter::implicit::PreconditionerKind::kLocalCholesky) {
+    useCholesky_ = cholesky_.build(network_, blocks_);
+    if (!useCholesky_ && comm->me == 0 && warningsPrinted_ < 10) {
+      ++warningsPrinted_;
+      error->warning(FLERR, "pair gran model sintering implicit: incomplete Cholesky failed on a "
+                            "rank; that rank uses block Jacobi for this step");
+    }
+  }
+  const sinter::implicit::PreconditionerKind fallback =
+      preconditionerKind_ == sinter::implicit::PreconditionerKind::kLocalCholesky
+          ? sinter::implicit::PreconditionerKind::kBlockJacobi
+          : preconditionerKind_;
+  if (!useCholesky_ && !preconditioner_.build(fallback, nd, blocks_))
     fail("a diagonal block of M/dt + C is not positive definite (negative mass or viscosity?)");
 
   // right-hand side: the forces (and torques) that the pair style and the
@@ -286,7 +301,12 @@ sinter::implicit::PcgResult FixSinterImplicit::solve() {
   const sinter::implicit::PcgResult res = sinter::implicit::pcg(
       rhs_, solution_,
       [this](const std::vector<double>& p, std::vector<double>& q) { applyOperator(p, q); },
-      [this](const std::vector<double>& r, std::vector<double>& z) { preconditioner_.apply(r, z); },
+      [this](const std::vector<double>& r, std::vector<double>& z) {
+        if (useCholesky_)
+          cholesky_.apply(r, z);
+        else
+          preconditioner_.apply(r, z);
+      },
       [this](double* values, int n) { globalSum(values, n); }, options_.tolerance,
       static_cast<int>(options_.maxIterations), ref);
   operatorApplications_ += res.iterations;
@@ -459,38 +479,67 @@ void FixSinterImplicit::adaptTimestep(double dtUsed) {
   for (int i = 0; i < modify->nfix; ++i) modify->fix[i]->reset_dt();
 }
 
-// 2 / lambda_max(M^-1/2 C_ii M^-1/2) over all spheres, from the diagonal
-// blocks of the last solve: the step at which an explicit integrator with the
-// same masses would become unstable on the stiffest single sphere. It is an
-// upper bound of the true explicit limit (coupled modes are stiffer), so the
-// reported ratio dt / limit understates the implicit integrator's gain.
+// The largest step an explicit integrator (velocity Verlet, fix nve/sphere)
+// with the same masses could take on the stiffest single sphere, from the
+// contacts of the last solve: per sphere, the viscous limit 2 / lambda_max of
+// M^-1/2 C_ii M^-1/2 (translation and, with rotation, spin) and the elastic
+// limit 2 / sqrt(lambda_max(M^-1 K_ii)) of capped necks; the minimum over all
+// spheres and ranks. It bounds the true limit from above (coupled modes are
+// stiffer, by up to the coordination number), so dt / limit (f_implicit[6])
+// understates the implicit integrator's gain.
 double FixSinterImplicit::explicitLimitEstimate() {
   const int nd = commDof_;
   const int nOwned = network_.owned();
-  const std::size_t bs = static_cast<std::size_t>(nd) * nd;
-  double lambdaMax = 0.0;
-  if (lastDt_ > 0.0 && blocks_.size() == nOwned * bs && nOwned <= atom->nlocal) {
+  double limit = std::numeric_limits<double>::infinity();
+  if (lastDt_ > 0.0 && nOwned <= atom->nlocal) {
     double* radius = atom->radius;
     double* rmass = atom->rmass;
+    // the viscous part alone: the same contacts without dt k and without M/dt
+    sinter::implicit::ViscousNetwork viscous;
+    viscous.reset(nOwned, network_.total(), nd);
+    std::vector<double> stiff(static_cast<std::size_t>(nOwned) * 9, 0.0);
+    const std::vector<sinter::implicit::ViscousContact>& contacts = network_.contacts();
+    for (std::size_t k = 0; k < contacts.size(); ++k) {
+      sinter::implicit::ViscousContact c = contacts[k];
+      c.etaN = geometry_[k].etaNViscous;
+      viscous.addContact(c);
+      const double kel = geometry_[k].kElastic;
+      if (kel > 0.0) {
+        for (int side = 0; side < 2; ++side) {
+          if (side == 1 && !c.jOwned) continue;
+          double* b = &stiff[static_cast<std::size_t>(side == 0 ? c.i : c.j) * 9];
+          for (int a = 0; a < 3; ++a)
+            for (int q = 0; q < 3; ++q) b[a * 3 + q] += kel * c.n[a] * c.n[q];
+        }
+      }
+    }
+    std::vector<double> blocks;
+    viscous.diagonalBlocks(blocks);
+    const std::size_t bs = static_cast<std::size_t>(nd) * nd;
     Eigen::MatrixXd S(nd, nd);
+    Eigen::Matrix3d K;
     Eigen::VectorXd minv(nd);
     for (int i = 0; i < nOwned; ++i) {
       const double m = rmass[i];
       const double I = kInertiaSphere * m * radius[i] * radius[i];
       for (int a = 0; a < nd; ++a) minv[a] = 1.0 / std::sqrt(a < 3 ? m : I);
       for (int a = 0; a < nd; ++a)
-        for (int b = 0; b < nd; ++b) {
-          double cab = blocks_[i * bs + a * nd + b];
-          if (a == b) cab -= (a < 3 ? m : I) / lastDt_;
-          S(a, b) = cab * minv[a] * minv[b];
-        }
+        for (int b = 0; b < nd; ++b) S(a, b) = blocks[i * bs + a * nd + b] * minv[a] * minv[b];
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(S, Eigen::EigenvaluesOnly);
-      lambdaMax = std::max(lambdaMax, es.eigenvalues().maxCoeff());
+      const double lv = es.eigenvalues().maxCoeff();
+      if (lv > 0.0) limit = std::min(limit, 2.0 / lv);
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) K(a, b) = stiff[i * 9 + a * 3 + b] / m;
+      if (K.trace() > 0.0) {
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> ek(K, Eigen::EigenvaluesOnly);
+        const double lk = ek.eigenvalues().maxCoeff();
+        if (lk > 0.0) limit = std::min(limit, 2.0 / std::sqrt(lk));
+      }
     }
   }
-  double global = lambdaMax;
-  MPI_Allreduce(&lambdaMax, &global, 1, MPI_DOUBLE, MPI_MAX, world);
-  return global > 0.0 ? 2.0 / global : 0.0;
+  double global = limit;
+  MPI_Allreduce(&limit, &global, 1, MPI_DOUBLE, MPI_MIN, world);
+  return std::isfinite(global) ? global : 0.0;
 }
 
 double FixSinterImplicit::compute_vector(int n) {
@@ -500,13 +549,14 @@ double FixSinterImplicit::compute_vector(int n) {
     case 2: return update->dt;
     case 3: return update->atime + (update->ntimestep - update->atimestep) * update->dt;
     case 4: return totalIterations_;
-    case 5: {
+    case 5:
+    case 10: {
       if (explicitRatioStep_ != update->ntimestep) {
-        const double limit = explicitLimitEstimate();
-        explicitRatio_ = limit > 0.0 ? lastDt_ / limit : 0.0;
+        explicitLimit_ = explicitLimitEstimate();
+        explicitRatio_ = explicitLimit_ > 0.0 ? lastDt_ / explicitLimit_ : 0.0;
         explicitRatioStep_ = update->ntimestep;
       }
-      return explicitRatio_;
+      return n == 5 ? explicitRatio_ : explicitLimit_;
     }
     case 6: return nonConverged_;
     case 7: return contactsGlobal_;
@@ -569,7 +619,7 @@ double FixSinterImplicit::memory_usage() {
   bytes += geometry_.capacity() * sizeof(ContactGeometry);
   bytes += (blocks_.capacity() + rhs_.capacity() + solution_.capacity() + extended_.capacity()) *
            sizeof(double);
-  bytes += preconditioner_.bytes();
+  bytes += preconditioner_.bytes() + cholesky_.bytes();
   return bytes;
 }
 

@@ -28,6 +28,7 @@
 #include "adaptive_step.h"
 #include "pcg.h"
 #include "implicit_options.h"
+#include "local_cholesky.h"
 #include "preconditioner.h"
 #include "sintering_law.h"
 #include "viscous_network.h"
@@ -45,7 +46,7 @@ class FixSinterImplicit : public LAMMPS_NS::Fix {
  public:
   static const char* const kId;     // "implicit"
   static const char* const kStyle;  // "sinter/implicit"
-  enum { kVectorSize = 10, kStateSize = 22 };  // state: doubles in the restart file
+  enum { kVectorSize = 11, kStateSize = 22 };  // state: doubles in the restart file
 
   FixSinterImplicit(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
   ~FixSinterImplicit();
@@ -75,7 +76,9 @@ class FixSinterImplicit : public LAMMPS_NS::Fix {
   struct ContactGeometry {
     double radsum;
     double twoRStar;
-    double overlap;  // at the positions of the solve
+    double overlap;        // at the positions of the solve
+    double etaNViscous;    // eta_n alone (without dt k)
+    double kElastic;       // stiffness of a capped neck, 0 while sintering
   };
 
   void assemble();
@@ -99,6 +102,8 @@ class FixSinterImplicit : public LAMMPS_NS::Fix {
   sinter::implicit::ViscousNetwork network_;
   std::vector<ContactGeometry> geometry_;
   sinter::implicit::Preconditioner preconditioner_;
+  sinter::implicit::LocalCholesky cholesky_;
+  bool useCholesky_ = false;
   sinter::implicit::PreconditionerKind preconditionerKind_ =
       sinter::implicit::PreconditionerKind::kBlockJacobi;
   std::vector<double> blocks_;
@@ -106,7 +111,7 @@ class FixSinterImplicit : public LAMMPS_NS::Fix {
   double* commBuffer_ = nullptr;  // what pack_comm/unpack_comm move
   int commDof_ = 3;
 
-  // reported through compute_vector (f_implicit[1..9])
+  // reported through compute_vector (f_implicit[1..11], docs/implicit.md)
   int lastIterations_ = 0;
   double lastResidual_ = 0.0;
   double lastDt_ = 0.0;
@@ -119,6 +124,7 @@ class FixSinterImplicit : public LAMMPS_NS::Fix {
   double nonConverged_ = 0.0;
   double contactsGlobal_ = 0.0;
   double explicitRatio_ = 0.0;
+  double explicitLimit_ = 0.0;
   LAMMPS_NS::bigint explicitRatioStep_ = -1;
   int warningsPrinted_ = 0;
 };

@@ -16,7 +16,8 @@ struct ImplicitOptions {
   bool enabled = false;              // implicit on|off
   double tolerance = 1e-8;           // implicitTolerance: ||r|| <= tol ||b||
   double maxIterations = 1000;       // implicitMaxIterations
-  double preconditioner = 2;         // implicitPreconditioner 0 none, 1 Jacobi, 2 block Jacobi
+  double preconditioner = 2;         // implicitPreconditioner 0 none, 1 Jacobi, 2 block Jacobi,
+                                     // 3 rank-local incomplete Cholesky
   bool strict = true;                // implicitStrict on: non-convergence is an error
   bool adaptive = false;             // implicitAdaptive on|off
   double maxOverlapChange = 0.01;    // implicitMaxOverlapChange: |d xi| <= c max(xi, floor)
@@ -34,9 +35,10 @@ struct ImplicitOptions {
     else if (!(maxIterations >= 1.0 && maxIterations <= 1e8 &&
                maxIterations == std::floor(maxIterations)))
       s << "implicitMaxIterations is " << maxIterations << ", must be a whole number >= 1";
-    else if (!(preconditioner == 0 || preconditioner == 1 || preconditioner == 2))
+    else if (!(preconditioner == 0 || preconditioner == 1 || preconditioner == 2 ||
+               preconditioner == 3))
       s << "implicitPreconditioner is " << preconditioner
-        << ", must be 0 (none), 1 (Jacobi) or 2 (block Jacobi)";
+        << ", must be 0 (none), 1 (Jacobi), 2 (block Jacobi) or 3 (rank-local incomplete Cholesky)";
     else if (!(maxOverlapChange > 0.0 && maxOverlapChange <= 0.5))
       s << "implicitMaxOverlapChange is " << maxOverlapChange << ", must be in (0, 0.5]";
     else if (!(overlapFloor >= 0.0 && overlapFloor < 1.0))

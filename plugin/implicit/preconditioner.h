@@ -5,7 +5,8 @@
 //   kBlockJacobi z = B_k^-1 r_k per sphere, B_k the ndof x ndof block
 //                (translation and, with rotation, its coupling to the spin)
 // All are local to a rank (no communication) and symmetric positive
-// definite, as PCG requires.
+// definite, as PCG requires. kLocalCholesky lives in local_cholesky.h; this
+// class then serves as its block-Jacobi fallback.
 #pragma once
 
 #include <cstddef>
@@ -18,13 +19,14 @@
 namespace sinter {
 namespace implicit {
 
-enum class PreconditionerKind { kNone = 0, kJacobi = 1, kBlockJacobi = 2 };
+enum class PreconditionerKind { kNone = 0, kJacobi = 1, kBlockJacobi = 2, kLocalCholesky = 3 };
 
 inline const char* preconditionerName(PreconditionerKind k) {
   switch (k) {
     case PreconditionerKind::kNone: return "none";
     case PreconditionerKind::kJacobi: return "Jacobi";
     case PreconditionerKind::kBlockJacobi: return "block Jacobi";
+    case PreconditionerKind::kLocalCholesky: return "rank-local incomplete Cholesky";
   }
   return "?";
 }

@@ -9,6 +9,8 @@
 - `pair_style ... implicit off` removes the fix: fix nve/sphere runs again
 - a pair style without the sintering model leaves a stale fix: error, and
   `unfix implicit` clears it
+- tangentialRotation on: the spin is integrated implicitly too, and the
+  angular momentum of a free cluster is conserved
 """
 
 import numpy as np
@@ -125,6 +127,47 @@ def main():
               "timestep 1e-12\nrun 5\n", d, "unfix_then_hertz", timeout=60)
     results.append(r.returncode == 0)
     print(("  ok   " if r.returncode == 0 else "  FAIL ") + "unfix implicit, then another pair style runs")
+
+    # 7. tangentialRotation on: spin is an implicit degree of freedom; the
+    #    contact forces and torques then conserve the angular momentum exactly
+    #    (moment balance), so L stays constant while the motion is damped.
+    #    Mass scaled by 1e9, so that the step is comparable with the viscous
+    #    relaxation time: otherwise the dashpot forces of the first step are
+    #    1e9 times the momentum change they cause, and rounding in them, not
+    #    the scheme, sets the drift.
+    with open(d + "/rot.data", "w") as f:
+        f.write("# rotation\n\n3 atoms\n1 atom types\n\n-4e-6 4e-6 xlo xhi\n-4e-6 4e-6 ylo yhi\n"
+                "-4e-6 4e-6 zlo zhi\n\nAtoms\n\n"
+                "1 1 2e-6 8.9e12 -0.99e-6 0 0\n2 1 2e-6 8.9e12 0.99e-6 0.05e-6 0\n"
+                "3 1 2e-6 8.9e12 0.0 1.68e-6 0.1e-6\n\nVelocities\n\n"
+                "1 1e-3 -2e-3 0.5e-3 300 -100 50\n2 -0.5e-3 1e-3 2e-3 -200 400 100\n"
+                "3 0 0.5e-3 -1e-3 0 0 -500\n")
+    head = BASE[:BASE.index("region")] + "read_data rot.data\n" + \
+        BASE[BASE.index("neighbor"):BASE.index("create_atoms")] + "timestep 1e-6\n"
+    rot = head + PAIR.format(kw=kw + " tangentialRotation on") + """dump dr all custom 10 rot.txt id mass radius x y z vx vy vz omegax omegay omegaz
+dump_modify dr sort id format "%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g"
+run 40
+"""
+    s.run(rot, d, "rotation", timeout=60)
+    frames = s.read_dump(d + "/rot.txt")
+    ls, kes = [], []
+    for step in sorted(frames):
+        header, a = frames[step]
+        col = lambda c: a[:, header.index(c)]
+        m, rad = col("mass"), col("radius")
+        xyz = np.column_stack([col("x"), col("y"), col("z")])
+        v = np.column_stack([col("vx"), col("vy"), col("vz")])
+        w = np.column_stack([col("omegax"), col("omegay"), col("omegaz")])
+        com = (m[:, None] * xyz).sum(0) / m.sum()
+        L = (m[:, None] * np.cross(xyz - com, v)).sum(0) + ((0.4 * m * rad ** 2)[:, None] * w).sum(0)
+        ls.append(L)
+        kes.append(0.5 * (m[:, None] * v * v).sum() + 0.5 * ((0.4 * m * rad ** 2)[:, None] * w * w).sum())
+    ls = np.array(ls)
+    drift = np.abs(ls - ls[0]).max() / np.linalg.norm(ls[0])
+    ok = drift <= 1e-8 and kes[-1] < 0.5 * kes[0]
+    results.append(ok)
+    print(("  ok   " if ok else "  FAIL ") + "tangentialRotation on: angular momentum drift %.1e <= 1e-8, "
+          "kinetic energy %.2e -> %.2e J" % (drift, kes[0], kes[-1]))
 
     if not all(results):
         s.fail("%d of %d checks failed" % (results.count(False), len(results)))
