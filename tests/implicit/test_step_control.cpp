@@ -67,7 +67,7 @@ TEST(Options, ViolationsNameTheKeyword) {
       {[](ImplicitOptions& o) { o.tolerance = 2.0; }, "implicitTolerance"},
       {[](ImplicitOptions& o) { o.maxIterations = 0.5; }, "implicitMaxIterations"},
       {[](ImplicitOptions& o) { o.maxIterations = 10.5; }, "implicitMaxIterations"},
-      {[](ImplicitOptions& o) { o.preconditioner = 3; }, "implicitPreconditioner"},
+      {[](ImplicitOptions& o) { o.preconditioner = 4; }, "implicitPreconditioner"},
       {[](ImplicitOptions& o) { o.maxOverlapChange = 0.0; }, "implicitMaxOverlapChange"},
       {[](ImplicitOptions& o) { o.overlapFloor = -1.0; }, "implicitOverlapFloor"},
       {[](ImplicitOptions& o) { o.maxGrowth = 1.0; }, "implicitMaxGrowth"},
