@@ -40,6 +40,10 @@ import run_bench  # noqa: E402
 import variants  # noqa: E402
 from variants import FLAG_VARIANTS, SCRATCH  # noqa: E402
 
+def log(msg):
+    print(msg, flush=True)
+
+
 # --------------------------------------------------------------------------
 # Callgrind runs
 # --------------------------------------------------------------------------
@@ -80,9 +84,11 @@ def callgrind_run(cfg, model, steps, data_file, scale, workdir, extra_vg=()):
     exe = os.path.join(cfg.build, "bin", "liggghts-sinter")
     cmd = ["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out] + list(extra_vg)
     cmd += [exe, "-in", infile, "-log", logfile, "-screen", "none"]
-    if variant:
-        for lib in cfg.variant_libs[variant]:
-            cmd += ["-plugin", lib]
+    libs = cfg.variant_libs[variant] if variant else []
+    if base == "hertz-rebuilt" and not variant:
+        libs = [os.path.join(cfg.build, "lib", "libliggghts_sinter.so"), cfg.hertz_rebuilt_lib]
+    for lib in libs:
+        cmd += ["-plugin", lib]
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     r = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=workdir)
     if r.returncode != 0:
@@ -144,7 +150,7 @@ def main():
     ap.add_argument("--short", type=int, default=20, help="timed steps of the short run")
     ap.add_argument("--long", type=int, default=60, help="timed steps of the long run")
     ap.add_argument("--warmup", type=int, default=5)
-    ap.add_argument("--models", default="hertz,hertz-cdf,hertz:rebuilt,sintering")
+    ap.add_argument("--models", default="hertz,hertz-cdf,hertz-rebuilt,sintering")
     ap.add_argument("--variant", action="append", default=[], metavar="NAME=LIB")
     ap.add_argument("--flag-variants", default="",
                     help="comma-separated names from: " + ", ".join(FLAG_VARIANTS) +
@@ -170,20 +176,20 @@ def main():
         sys.exit("profile.py: valgrind is not installed (apt-get install valgrind)")
 
     cfg.variant_libs = run_bench.parse_variants(ap, cfg.variant)
-    default_lib = os.path.join(cfg.build, "lib", "libliggghts_sinter.so")
     for name in [n for n in cfg.flag_variants.split(",") if n]:
         log("building plugin variant %s (%s) in %s" % (name, FLAG_VARIANTS[name], SCRATCH))
         cfg.variant_libs[name] = [variants.build_plugin(name, FLAG_VARIANTS[name])]
-        if name != "O3g":  # the same flags for the hertz control
-            cfg.variant_libs["rebuilt" + name] = [default_lib, variants.build_hertz_rebuilt(
-                cfg.build, "hertz-rebuilt-" + name, FLAG_VARIANTS[name])]
+        if name != "O3g":  # the hertz control with the same flags: hertz-rebuilt:NAME
+            cfg.variant_libs[name].append(variants.build_hertz_rebuilt(
+                cfg.build, "hertz-rebuilt-" + name, FLAG_VARIANTS[name]))
     for p in cfg.patch:
         name = os.path.splitext(os.path.basename(p))[0]
         log("building patched plugin %s (-O3) in %s" % (name, SCRATCH))
         cfg.variant_libs[name] = [variants.build_plugin(name, FLAG_VARIANTS["O3"], patch=p)]
     models = [m for m in cfg.models.split(",") if m]
-    if any(m.endswith(":rebuilt") for m in models) and "rebuilt" not in cfg.variant_libs:
-        cfg.variant_libs["rebuilt"] = [default_lib, variants.build_hertz_rebuilt(cfg.build)]
+    cfg.hertz_rebuilt_lib = None
+    if any(m.startswith("hertz-rebuilt") for m in models):
+        cfg.hertz_rebuilt_lib = variants.build_hertz_rebuilt(cfg.build)
 
     os.makedirs(cfg.out, exist_ok=True)
     data_file, pk, pstats = run_bench.get_packing(cfg.out, cfg.particles, cfg.seed,
@@ -201,7 +207,7 @@ def main():
             out, stats = callgrind_run(cfg, m, steps, data_file, scale, workdir)
             res[steps] = inclusive_costs(out) + (stats,)
         dn = float(cfg.long - cfg.short)
-        (t1, p1, n1, s1), (t2, p2, n2, s2) = res[cfg.short], res[cfg.long]
+        (t1, p1, n1, _), (t2, p2, n2, s2) = res[cfg.short], res[cfg.long]
         row = {
             "model": m,
             "Ir_per_step": (t2 - t1) / dn,

@@ -61,6 +61,9 @@ MODELS = {
     # control: hertz with the neighbour cutoff the sintering model forces
     # (it registers contact_distance_factor 1.01), i.e. identical lists
     "hertz-cdf": ("hertz tangential history", "contact_distance_factor 1.01"),
+    # control: the same hertz/history code with the pair loop compiled with
+    # the plugin's flags (bench/hertz_rebuilt.cpp, loaded beside the plugin)
+    "hertz-rebuilt": ("hertz_rebuilt tangential history", ""),
 }
 
 
@@ -294,9 +297,11 @@ def run_one(cfg, model, ranks, rep, inputs, out_dir, natoms, rmean):
     exe = os.path.join(cfg.build, "bin", "liggghts-sinter")
     cmd = ["mpirun", "-np", str(ranks), "--bind-to", "none", exe,
            "-in", infile, "-log", logfile, "-screen", "none"]
-    if variant:  # other builds of the plugin library (or controls), same launcher
-        for lib in cfg.variant_libs[variant]:
-            cmd += ["-plugin", lib]
+    libs = cfg.variant_libs[variant] if variant else []
+    if base == "hertz-rebuilt" and not variant:
+        libs = [os.path.join(cfg.build, "lib", "libliggghts_sinter.so"), cfg.hertz_rebuilt_lib]
+    for lib in libs:  # other builds of the plugin library (or controls), same launcher
+        cmd += ["-plugin", lib]
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     t0 = time.time()
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -424,7 +429,7 @@ def format_table(summary, cfg, pstats, scale):
         "descheduled partner rank (Comm); Pair time is the better model-cost signal there.")
     add("hertz-cdf = hertz with neigh_modify contact_distance_factor 1.01, the neighbour "
         "cutoff the sintering model registers: the equal-neighbour-list control.")
-    add("hertz:rebuilt = the same built-in hertz/history code compiled with the plugin's "
+    add("hertz-rebuilt = the same built-in hertz/history code compiled with the plugin's "
         "flags (-O3, inlined): the equal-compiler control.")
     for ranks in sorted(set(s["ranks"] for s in summary)):
         sint = [s for s in summary if s["ranks"] == ranks and s["model"] == "sintering"]
@@ -433,10 +438,10 @@ def format_table(summary, cfg, pstats, scale):
             add("  np=%d: sintering/hertz = %.3f (Loop), %.3f (Pair), %.3f (CPU)  -> goal <= 1.0: %s"
                 % (ranks, s["ratio_loop"], s["ratio_pair"], s["ratio_cpu"],
                    "met" if s["ratio_loop"] <= 1.0 else "NOT met"))
-            reb = [x for x in summary if x["ranks"] == ranks and x["model"] == "hertz:rebuilt"]
+            reb = [x for x in summary if x["ranks"] == ranks and x["model"] == "hertz-rebuilt"]
             if reb:
                 r = reb[0]
-                add("        sintering/hertz:rebuilt = %.3f (Loop), %.3f (Pair), %.3f (CPU)"
+                add("        sintering/hertz-rebuilt = %.3f (Loop), %.3f (Pair), %.3f (CPU)"
                     % (s["us_per_step_median"] / r["us_per_step_median"],
                        s["pair_us_per_step_median"] / r["pair_us_per_step_median"],
                        s["cpu_us_per_step_median"] / r["cpu_us_per_step_median"]))
@@ -477,6 +482,8 @@ def source_state(cfg):
         except Exception:
             return ""
     libs = {"default": os.path.join(cfg.build, "lib", "libliggghts_sinter.so")}
+    if getattr(cfg, "hertz_rebuilt_lib", None):
+        libs["hertz_rebuilt"] = cfg.hertz_rebuilt_lib
     for name, ls in cfg.variant_libs.items():
         for k, lib in enumerate(ls):
             libs["%s_%d" % (name, k)] = lib
@@ -503,9 +510,9 @@ def main():
     ap.add_argument("--warmup", type=int, default=40, help="untimed steps before the timed run")
     ap.add_argument("--repeats", type=int, default=5, help="runs per configuration, interleaved")
     ap.add_argument("--ranks", default="1,2", help="comma-separated MPI rank counts")
-    ap.add_argument("--models", default="hertz,sintering,hertz-cdf,hertz:rebuilt",
+    ap.add_argument("--models", default="hertz,sintering,hertz-cdf,hertz-rebuilt",
                     help="comma-separated, from: " + ", ".join(MODELS) + "; MODEL:VARIANT runs "
-                         "MODEL with the plugin libraries of --variant VARIANT; hertz:rebuilt is "
+                         "MODEL with the plugin libraries of --variant VARIANT; hertz-rebuilt is "
                          "the built-in hertz compiled with the plugin's flags (bench/hertz_rebuilt.cpp)")
     ap.add_argument("--seed", type=int, default=12345, help="packing generator seed")
     ap.add_argument("--solid-fraction", type=float, default=0.67)
@@ -528,10 +535,10 @@ def main():
     cfg.out = os.path.abspath(cfg.out)
     models = [m.strip() for m in cfg.models.split(",") if m.strip()]
     cfg.variant_libs = parse_variants(ap, cfg.variant)
-    if any(m.endswith(":rebuilt") for m in models) and "rebuilt" not in cfg.variant_libs:
+    cfg.hertz_rebuilt_lib = None
+    if any(m == "hertz-rebuilt" for m in models):
         log("compiling the hertz control with the plugin's flags (bench/hertz_rebuilt.cpp)")
-        cfg.variant_libs["rebuilt"] = [os.path.join(cfg.build, "lib", "libliggghts_sinter.so"),
-                                       variants.build_hertz_rebuilt(cfg.build)]
+        cfg.hertz_rebuilt_lib = variants.build_hertz_rebuilt(cfg.build)
     for m in models:
         base, _, var = m.partition(":")
         if base not in MODELS or (var and var not in cfg.variant_libs):
