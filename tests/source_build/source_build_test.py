@@ -54,7 +54,8 @@ def run_liggghts(binary, input_text, workdir, tag, np=1, timeout=600):
     env = dict(os.environ, **MPI_ENV)
     # LIGGGHTS catches SIGTERM: a time limit has to use SIGKILL, on the group
     proc = subprocess.Popen(cmd, cwd=workdir, env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, start_new_session=True)
+                            stderr=subprocess.PIPE, text=True, errors="replace",
+                            start_new_session=True)
     try:
         out, err = proc.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
