@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -132,6 +133,7 @@ void FixSinterImplicit::init() {
   }
   if (update->dt <= 0.0) fail("the time step must be > 0");
   commDof_ = rotation_ ? 6 : 3;
+  commStride_ = commDof_;
 }
 
 void FixSinterImplicit::setup(int) {}
@@ -143,7 +145,7 @@ void FixSinterImplicit::globalSum(double* values, int n) {
 }
 
 int FixSinterImplicit::pack_comm(int n, int* list, double* buf, int, int*) {
-  const int nd = commDof_;
+  const int nd = commStride_;
   int m = 0;
   for (int k = 0; k < n; ++k) {
     const double* src = commBuffer_ + static_cast<std::size_t>(list[k]) * nd;
@@ -153,7 +155,7 @@ int FixSinterImplicit::pack_comm(int n, int* list, double* buf, int, int*) {
 }
 
 void FixSinterImplicit::unpack_comm(int n, int first, double* buf) {
-  const int nd = commDof_;
+  const int nd = commStride_;
   int m = 0;
   for (int k = 0; k < n; ++k) {
     double* dst = commBuffer_ + static_cast<std::size_t>(first + k) * nd;
@@ -253,6 +255,7 @@ sinter::implicit::PcgResult FixSinterImplicit::solve() {
   double** torque = atom->torque;
 
   assemble();
+  labelClusters();
   network_.diagonalBlocks(blocks_);
   useCholesky_ = false;
   if (preconditionerKind_ == sinter::implicit::PreconditionerKind::kLocalCholesky) {
@@ -312,6 +315,7 @@ sinter::implicit::PcgResult FixSinterImplicit::solve() {
   operatorApplications_ += res.iterations;
   totalIterations_ += res.iterations;
   totalSolves_ += 1.0;
+  projectClusterMomentum(update->dt);
 
   if (res.breakdown || !std::isfinite(res.residualNorm)) {
     std::ostringstream s;
@@ -321,6 +325,72 @@ sinter::implicit::PcgResult FixSinterImplicit::solve() {
     fail(s.str().c_str());
   }
   return res;
+}
+
+// Cluster labels of all spheres (owned and ghost copies) for this step's
+// contacts: union-find on this rank, then the smallest global id of every
+// cluster is agreed across ranks by sending the labels to the ghost copies
+// until none changes (a few rounds: one per rank boundary a cluster crosses).
+void FixSinterImplicit::labelClusters() {
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  int* tag = atom->tag;
+  clusters_.reset(nall);
+  for (const sinter::implicit::ViscousContact& c : network_.contacts()) clusters_.unite(c.i, c.j);
+  labels_.resize(nall);
+  for (int k = 0; k < nall; ++k) labels_[k] = static_cast<double>(tag[k]);
+  std::vector<double> before;
+  for (int round = 0; round < 1000; ++round) {
+    clusters_.spreadMinimum(labels_);
+    before.assign(labels_.begin() + nlocal, labels_.end());
+    commStride_ = 1;
+    commBuffer_ = labels_.data();
+    comm->forward_comm_fix(this);
+    commStride_ = commDof_;
+    int changed = 0;
+    for (int g = 0; g < nall - nlocal; ++g)
+      if (labels_[nlocal + g] != before[g]) changed = 1;
+    int any = changed;
+    MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_MAX, world);
+    if (!any) return;
+  }
+  fail("cluster labelling did not settle");
+}
+
+// Restores each cluster's momentum balance, sum m dv = dt sum f, which the
+// approximate solution misses in the rigid translations (rigid_modes.h).
+void FixSinterImplicit::projectClusterMomentum(double dt) {
+  const int nlocal = atom->nlocal;
+  const int nd = commDof_;
+  double* rmass = atom->rmass;
+  std::map<double, sinter::implicit::ClusterSums> local, global;
+  for (int i = 0; i < nlocal; ++i) {
+    sinter::implicit::ClusterSums& c = local[labels_[i]];
+    c.mass += rmass[i];
+    for (int a = 0; a < 3; ++a) {
+      c.momentum[a] += rmass[i] * solution_[i * nd + a];
+      c.force[a] += rhs_[i * nd + a];
+    }
+    c.count += 1.0;
+  }
+  std::vector<double> mine, all;
+  sinter::implicit::flatten(local, mine);
+  int n = static_cast<int>(mine.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int r = 1; r < comm->nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  all.resize(offsets.back() + counts.back());
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+                 world);
+  sinter::implicit::accumulate(all, global);
+  clustersGlobal_ = 0.0;
+  for (const auto& kv : global)
+    if (kv.second.count > 1.5) clustersGlobal_ += 1.0;
+  double shift[3];
+  for (int i = 0; i < nlocal; ++i) {
+    sinter::implicit::correction(global[labels_[i]], dt, shift);
+    for (int a = 0; a < 3; ++a) solution_[i * nd + a] += shift[a];
+  }
 }
 
 // Largest ratio, over contacts and spheres, of the change this solution
@@ -375,6 +445,18 @@ void FixSinterImplicit::final_integrate() {
   double** torque = atom->torque;
   double* radius = atom->radius;
   double* rmass = atom->rmass;
+
+  // fix_modify implicit endTime T: land exactly on T, then hold still
+  const double tStart =
+      update->atime + (update->ntimestep - 1 - update->atimestep) * update->dt;
+  if (endTime_ > 0.0) {
+    if (tStart >= endTime_ * (1.0 - 1e-13)) {
+      holding_ = true;
+      return;
+    }
+    if (tStart + update->dt > endTime_) setStepOfThisStep(endTime_ - tStart);
+  }
+  holding_ = false;
 
   sinter::implicit::PcgResult res = solve();
   rejectedSteps_ = 0;
@@ -442,6 +524,22 @@ void FixSinterImplicit::final_integrate() {
   comm->forward_comm();
 
   if (options_.adaptive) adaptTimestep(dt);
+  if (endTime_ > 0.0 && tStart + dt >= endTime_ * (1.0 - 1e-13)) {
+    // reached: the following steps hold still with a negligible step, so
+    // that LIGGGHTS' own time stays at the end time as well
+    update->update_time();
+    update->dt = 1e-12 * endTime_;
+  }
+}
+
+int FixSinterImplicit::modify_param(int narg, char** arg) {
+  if (std::strcmp(arg[0], "endTime") == 0) {
+    if (narg < 2) fail("fix_modify implicit endTime needs a physical time [s] (0: none)");
+    endTime_ = force->numeric(FLERR, arg[1]);
+    if (!(endTime_ >= 0.0)) fail("fix_modify implicit endTime must be >= 0");
+    return 2;
+  }
+  return 0;
 }
 
 void FixSinterImplicit::adaptTimestep(double dtUsed) {
@@ -562,6 +660,7 @@ double FixSinterImplicit::compute_vector(int n) {
     case 7: return contactsGlobal_;
     case 8: return totalSteps_ + operatorApplications_;
     case 9: return totalRejections_;
+    case 11: return clustersGlobal_;
   }
   return 0.0;
 }

@@ -30,6 +30,7 @@
 #include "implicit_options.h"
 #include "local_cholesky.h"
 #include "preconditioner.h"
+#include "rigid_modes.h"
 #include "sintering_law.h"
 #include "viscous_network.h"
 
@@ -46,7 +47,7 @@ class FixSinterImplicit : public LAMMPS_NS::Fix {
  public:
   static const char* const kId;     // "implicit"
   static const char* const kStyle;  // "sinter/implicit"
-  enum { kVectorSize = 11, kStateSize = 22 };  // state: doubles in the restart file
+  enum { kVectorSize = 12, kStateSize = 22 };  // state: doubles in the restart file
 
   FixSinterImplicit(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
   ~FixSinterImplicit();
@@ -61,6 +62,7 @@ class FixSinterImplicit : public LAMMPS_NS::Fix {
   int pack_comm(int, int*, double*, int, int*);
   void unpack_comm(int, int, double*);
   double memory_usage();
+  int modify_param(int, char**);  // fix_modify implicit endTime T
 
   // From the sintering model: the options (pair_style keywords) ...
   void configure(const sinter::implicit::ImplicitOptions& options);
@@ -85,6 +87,8 @@ class FixSinterImplicit : public LAMMPS_NS::Fix {
   sinter::implicit::PcgResult solve();
   double changeRatio(double dt);
   void setStepOfThisStep(double dt);
+  void labelClusters();
+  void projectClusterMomentum(double dt);
   void applyOperator(const std::vector<double>& p, std::vector<double>& q);
   void globalSum(double* values, int n);
   void adaptTimestep(double dtUsed);
@@ -109,9 +113,13 @@ class FixSinterImplicit : public LAMMPS_NS::Fix {
   std::vector<double> blocks_;
   std::vector<double> rhs_, solution_, extended_;
   double* commBuffer_ = nullptr;  // what pack_comm/unpack_comm move
-  int commDof_ = 3;
+  int commDof_ = 3;     // degrees of freedom per sphere
+  int commStride_ = 3;  // values per sphere of the current forward comm
+  sinter::implicit::ClusterLabels clusters_;
+  std::vector<double> labels_;  // cluster label of every sphere (owned, ghost)
+  double clustersGlobal_ = 0.0;
 
-  // reported through compute_vector (f_implicit[1..11], docs/implicit.md)
+  // reported through compute_vector (f_implicit[1..12], docs/implicit.md)
   int lastIterations_ = 0;
   double lastResidual_ = 0.0;
   double lastDt_ = 0.0;
@@ -127,6 +135,8 @@ class FixSinterImplicit : public LAMMPS_NS::Fix {
   double explicitLimit_ = 0.0;
   LAMMPS_NS::bigint explicitRatioStep_ = -1;
   int warningsPrinted_ = 0;
+  double endTime_ = 0.0;   // fix_modify implicit endTime (0: none)
+  bool holding_ = false;   // the end time is reached: no motion
 };
 
 }  // namespace Sintering

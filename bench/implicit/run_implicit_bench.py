@@ -1,0 +1,382 @@
+#!/usr/bin/python3
+"""Time to solution: implicit integrator (implicit on) against explicit DEM
+(fix nve/sphere with mass scaling) on a 40 vol.% Ni / 60 vol.% Al2O3 packing
+with the literature data of MODEL.md 4 at one temperature. Not a test: it
+prints ratios (and writes them to results.json / results.txt).
+
+    /usr/bin/python3 bench/implicit/run_implicit_bench.py [--build DIR] [options]
+
+Stages (docs/implicit.md, "Benchmark"):
+ 1. packing: a free cluster of --particles spheres (r_Ni = 1 um, r_Al =
+    0.8 um, 40 vol.% Ni) cut from a jammed periodic packing; free, so it can
+    shrink.
+ 2. implicit production runs (np 1 and 2) to --t-end physical seconds, every
+    step printed: physical time, step, explicit stability limit of the same
+    masses (f_implicit[11]), force evaluations (f_implicit[9] = steps + CG
+    operator applications), radius of gyration. Wall time, CPU time and peak
+    memory (max RSS of any rank) measured.
+ 3. implicit reference (tighter step and tolerance): the production run's own
+    error (displacements, density) at equal accuracy.
+ 4. mass-scaling calibration: the largest S whose inertial error stays
+    below 1 % against the implicit integrator, measured on the Ni-only
+    surrogate of a sub-cluster (all contacts with the Ni law): inertia is a
+    property of the soft, fast (Ni) motion; the explicit runs of the real
+    composite cannot even cover the calibration window (its step is bounded
+    by the alumina contacts, whose viscosity is ~1e5 times larger).
+ 5. explicit cost on the real composite: short explicit runs (np 1 and 2) at
+    S_max and dt = safety S_max limit measure wall time, CPU time per step
+    and the peak memory; the number of explicit steps to --t-end is the sum
+    over the implicit run of dt_k / (safety S_max limit_k) (an explicit run
+    that adapts its step to the current stability limit, as the sweep does).
+"""
+
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "tests", "implicit"))
+import implicit_support as s  # noqa: E402
+
+K_B, R_GAS = 1.380649e-23, 8.314462618
+# MODEL.md 4; mixed contact: alumina diffusion data ("slow"), gamma 1.1 J/m^2
+GAMMA = "2.0 1.1 1.1 1.0"
+DB = "3.5e-15 1.3e-8 1.3e-8 1.3e-8"
+Q = "115e3 475e3 475e3 475e3"
+OMEGA = "1.09e-29 8.47e-30 8.47e-30 8.47e-30"
+CMAX = "0.2784 0.2784 0.2784 0.2784"   # MUSEN's end of sintering
+E_MOD, NU = "2.0e11 3.9e11", "0.31 0.22"
+RHO = (8900.0, 3950.0)
+R_NI, R_AL = 1.0e-6, 0.8e-6
+PHI_NI = 0.4
+
+HEAD = """atom_style      granular
+atom_modify     map array
+boundary        f f f
+newton          off
+communicate     single vel yes
+units           si
+processors      * * *
+read_data       {data}
+neighbor        2e-7 bin
+neigh_modify    delay 0
+fix pG all property/global surfaceEnergy peratomtypepair 2 {gamma}
+fix pB all property/global boundaryDiffusivity peratomtypepair 2 {db}
+fix pQ all property/global activationEnergy peratomtypepair 2 {q}
+fix pO all property/global atomicVolume peratomtypepair 2 {omega}
+fix pE all property/global tangentialViscosity peratomtypepair 2 0.01 0.01 0.01 0.01
+fix pC all property/global maxOverlapFactor peratomtypepair 2 {cmax}
+fix pY all property/global youngsModulus peratomtype {emod}
+fix pP all property/global poissonsRatio peratomtype {nu}
+fix pT all property/global sinteringTemperature scalar {temp}
+pair_style gran model sintering tangential sintering {kw}
+pair_coeff * *
+set type 1 density {rho1}
+set type 2 density {rho2}
+compute gyr all gyration
+"""
+
+
+def head(data, temp, kw, scale=1.0, ni_only=False):
+    g, db, q, om = GAMMA, DB, Q, OMEGA
+    if ni_only:
+        g, db, q, om = "2.0 2.0 2.0 2.0", "3.5e-15 " * 4, "115e3 " * 4, "1.09e-29 " * 4
+    return HEAD.format(data=data, gamma=g, db=db, q=q, omega=om, cmax=CMAX, emod=E_MOD, nu=NU,
+                       temp=s.fmt(temp), kw=kw, rho1=s.fmt(RHO[0] * scale), rho2=s.fmt(RHO[1] * scale))
+
+
+def timed_run(text, directory, name, np_ranks, timeout, mpi_args):
+    """Runs LIGGGHTS; returns wall [s], CPU [s] (all ranks), peak RSS [MB] of
+    the largest rank, from wait4() on the process tree."""
+    infile = os.path.join(directory, name + ".in")
+    with open(infile, "w") as f:
+        f.write(text)
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_btl_vader_single_copy_mechanism="none")
+    cmd = ["timeout", "-s", "KILL", str(int(timeout))]
+    if np_ranks > 1:
+        cmd += ["mpirun", "-np", str(np_ranks)] + mpi_args
+    cmd += [s.launcher(), "-in", infile, "-log", os.path.join(directory, name + ".log"), "-echo", "none"]
+    t0 = time.time()
+    with open(os.path.join(directory, name + ".out"), "w") as out:
+        p = subprocess.Popen(cmd, cwd=directory, env=env, stdout=out, stderr=subprocess.STDOUT)
+        _, status, ru = os.wait4(p.pid, 0)
+    wall = time.time() - t0
+    if status != 0:
+        tail = open(os.path.join(directory, name + ".out"), errors="replace").read().splitlines()[-20:]
+        s.fail("%s (np %d) failed with status %d:\n%s" % (name, np_ranks, status, "\n".join(tail)))
+    cpu = ru.ru_utime + ru.ru_stime
+    print("  %-28s np=%d  wall %8.1f s  cpu %8.1f s  peak %6.1f MB" % (name, np_ranks, wall, cpu,
+                                                                       ru.ru_maxrss / 1024.0))
+    return {"wall": wall, "cpu": cpu, "rss_mb": ru.ru_maxrss / 1024.0}
+
+
+def loop_to(t_end, chunk=50):
+    """Runs until the physical time is t_end: the fix lands exactly on it
+    (fix_modify implicit endTime) and holds still for the rest of the chunk."""
+    return ("fix_modify implicit endTime %s\nlabel loop\nrun %d\n"
+            "if \"${tp} < %s\" then \"jump SELF loop\"\n" % (s.fmt(t_end), chunk, s.fmt(t_end * (1 - 1e-9))))
+
+
+def implicit_text(data, temp, t_end, change, tol, out, ni_only=False, dump=None):
+    kw = s.implicit_keywords(tol=tol, maxit=100000, adaptive=True, change=change, floor=0.01,
+                             growth=1.5)
+    text = head(data, temp, kw, ni_only=ni_only) + """timestep 1e-7
+variable tp equal f_implicit[4]
+variable dtl equal f_implicit[3]
+variable lim equal f_implicit[11]
+variable ev equal f_implicit[9]
+variable g equal c_gyr
+fix out all print 1 "${tp} ${lim} ${ev} ${g}" file %s screen no
+thermo_style custom step f_implicit[4] c_gyr f_implicit[1] f_implicit[3] f_implicit[9] cpu
+thermo 100
+""" % out
+    if dump:
+        text += "run 0\nwrite_dump all custom %s.start id x y z modify sort id format \"%%d %%.17g %%.17g %%.17g\"\n" % dump
+    text += loop_to(t_end)
+    if dump:
+        text += "write_dump all custom %s id x y z modify sort id format \"%%d %%.17g %%.17g %%.17g\"\n" % dump
+    return text
+
+
+def read_positions(path):
+    rows = []
+    with open(path) as f:
+        lines = f.read().splitlines()
+    n = int(lines[3])
+    for l in lines[9:9 + n]:
+        v = l.split()
+        rows.append([float(x) for x in v])
+    a = np.array(rows)
+    return a[np.argsort(a[:, 0]), 1:4]
+
+
+def displacement_error(start, ref, other, mass):
+    """RMS displacement of `ref` and RMS difference of `other` from it, both
+    without the mass-weighted mean translation (a free cluster's position is
+    not a result; contacts that form at slightly different times shift it)."""
+    a = ref - start
+    b = other - start
+    a -= (mass[:, None] * a).sum(0) / mass.sum()
+    b -= (mass[:, None] * b).sum(0) / mass.sum()
+    return (float(np.sqrt(np.mean(np.sum(a * a, axis=1)))),
+            float(np.sqrt(np.mean(np.sum((b - a) ** 2, axis=1)))))
+
+
+def rho_curve(table, rho0):
+    """Relative density from the radius of gyration: rho0 (Rg0/Rg)^3."""
+    return rho0 * (table[0, 3] / table[:, 3]) ** 3
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--build", default=os.path.join(ROOT, "build-impl"))
+    ap.add_argument("--workdir", default="/tmp/sinter-implicit-bench")
+    ap.add_argument("--particles", type=int, default=5000)
+    ap.add_argument("--calibration-particles", type=int, default=1000)
+    ap.add_argument("--temperature", type=float, default=1673.0, help="K (1400 C)")
+    ap.add_argument("--t-end", type=float, default=3600.0, help="physical time [s]")
+    ap.add_argument("--window", type=float, default=0.0,
+                    help="calibration window [s]; 0: the time in which h^3 of the median Ni-Ni "
+                         "contact doubles (h0^3 / (3 C), C = 9 gamma Delta / (8 R*))")
+    ap.add_argument("--scalings", default="1e11,3e10,1e10,3e9",
+                    help="mass scalings S to try, largest first; the first with < 1 %% error is S_max")
+    ap.add_argument("--change", type=float, default=0.005,
+                    help="implicitMaxOverlapChange of the production runs (the reference uses 1/4)")
+    ap.add_argument("--explicit-safety", type=float, default=0.2)
+    ap.add_argument("--explicit-steps", type=int, default=400, help="steps of the explicit timing runs")
+    ap.add_argument("--ranks", default="1,2")
+    ap.add_argument("--mpi-args", default="--oversubscribe --bind-to none --mca mpi_yield_when_idle 1")
+    ap.add_argument("--seed", type=int, default=21)
+    args = ap.parse_args()
+    os.environ.setdefault("SINTER_LAUNCHER", os.path.join(args.build, "bin", "liggghts-sinter"))
+    ranks = [int(x) for x in args.ranks.split(",")]
+    mpi_args = args.mpi_args.split()
+    d = args.workdir
+    os.makedirs(d, exist_ok=True)
+    res = {"args": vars(args)}
+
+    # 1. packing
+    data = os.path.join(d, "composite_%d_%d.data" % (args.particles, args.seed))
+    ratio = (PHI_NI / (1 - PHI_NI)) * (R_AL / R_NI) ** 3
+    if not os.path.exists(data):
+        print("packing %d spheres ..." % args.particles)
+        x, r, t = s.cluster(args.particles, seed=args.seed, number_fraction1=ratio / (1 + ratio),
+                            r1=R_NI, r2=R_AL, iterations=1500)
+        s.write_data(data, x, r, t, 2, 1.3 * np.abs(x).max() + 2e-6)
+        np.savez(data + ".npz", x=x, r=r, t=t)
+    pk = np.load(data + ".npz")
+    x0, rr, tt = pk["x"], pk["r"], pk["t"]
+    i, j, ov = s.contacts(x0, rr)
+    vf = np.sum(rr[tt == 1] ** 3) / np.sum(rr ** 3)
+    res["packing"] = {"particles": len(x0), "ni_volume_fraction": vf, "contacts": len(i),
+                      "coordination": 2.0 * len(i) / len(x0)}
+    print("packing: %d spheres, %.3f vol.%% Ni, %d contacts (z = %.2f)" % (len(x0), 100 * vf, len(i),
+                                                                         2.0 * len(i) / len(x0)))
+    rho0 = 0.66  # solid fraction of the jammed packing the cluster was cut from
+    delta = lambda db, q, om: om * db * math.exp(-q / (R_GAS * args.temperature)) / (K_B * args.temperature)
+    dni, dal = delta(3.5e-15, 115e3, 1.09e-29), delta(1.3e-8, 475e3, 8.47e-30)
+    res["delta"] = {"Ni": dni, "Al2O3": dal, "ratio": dni / dal}
+    print("T = %.0f K: Delta_Ni = %.3g, Delta_Al2O3 = %.3g m^5/(N s), ratio %.3g" % (
+        args.temperature, dni, dal, dni / dal))
+
+    # 2. implicit production runs
+    imp = {}
+    for n in ranks:
+        name = "implicit_np%d" % n
+        text = implicit_text(data, args.temperature, args.t_end, args.change, 1e-8, name + ".txt",
+                             dump=name + ".pos" if n == ranks[0] else None)
+        m = timed_run(text, d, name, n, 7200, mpi_args)
+        tab = s.read_table(os.path.join(d, name + ".txt"))
+        m.update({"steps": int(len(tab)), "evaluations": float(tab[-1, 2]), "t_end": float(tab[-1, 0])})
+        imp[n] = (m, tab)
+    res["implicit"] = {n: imp[n][0] for n in imp}
+
+    # 3. implicit reference
+    ref_name = "implicit_reference"
+    m = timed_run(implicit_text(data, args.temperature, args.t_end, args.change / 4, 1e-10, ref_name + ".txt",
+                                dump=ref_name + ".pos"), d, ref_name, 1, 7200, mpi_args)
+    ref_tab = s.read_table(os.path.join(d, ref_name + ".txt"))
+    prod_tab = imp[ranks[0]][1]
+    p_start = read_positions(os.path.join(d, "implicit_np%d.pos.start" % ranks[0]))
+    p_prod = read_positions(os.path.join(d, "implicit_np%d.pos" % ranks[0]))
+    p_ref = read_positions(os.path.join(d, ref_name + ".pos"))
+    # both runs end exactly at t_end (fix_modify implicit endTime)
+    mass = rr ** 3 * np.where(tt == 1, RHO[0], RHO[1])
+    disp_ref, disp_err = displacement_error(p_start, p_ref, p_prod, mass)
+    rho_p = np.interp(ref_tab[-1, 0], prod_tab[:, 0], rho_curve(prod_tab, rho0))
+    rho_r = rho_curve(ref_tab, rho0)[-1]
+    res["implicit_accuracy"] = {"rms_displacement": disp_ref, "rms_displacement_error": disp_err,
+                                "relative_displacement_error": disp_err / disp_ref,
+                                "rho_production": rho_p, "rho_reference": rho_r,
+                                "end_times": [float(prod_tab[-1, 0]), float(ref_tab[-1, 0])]}
+    print("implicit accuracy: rms displacement %.3g m, production vs reference %.3g m (%.2f %%), "
+          "rho %.5f vs %.5f" % (disp_ref, disp_err, 100 * disp_err / disp_ref, rho_p, rho_r))
+
+    # 4. mass-scaling calibration on the Ni-only surrogate of a sub-cluster
+    cal = os.path.join(d, "calibration_%d.data" % args.calibration_particles)
+    order = np.argsort(np.einsum("ij,ij->i", x0, x0))[:args.calibration_particles]
+    order = np.sort(order)
+    s.write_data(cal, x0[order], rr[order], tt[order], 2, 1.3 * np.abs(x0).max() + 2e-6)
+    if args.window <= 0.0:
+        ni = (tt[i] == 1) & (tt[j] == 1)
+        h_med = float(np.median(ov[ni]))
+        r_star = R_NI / 2.0
+        c_ni = 9.0 * 2.0 * dni / (8.0 * r_star)
+        args.window = h_med ** 3 / (3.0 * c_ni)
+        print("calibration window: median Ni-Ni overlap %.3g m, window %.3g s" % (h_med, args.window))
+    cal_imp = "cal_implicit"
+    text = implicit_text(cal, args.temperature, args.window, 0.001, 1e-12, cal_imp + ".txt", ni_only=True,
+                         dump=cal_imp + ".pos")
+    timed_run(text, d, cal_imp, 1, 3600, mpi_args)
+    cal_tab = s.read_table(os.path.join(d, cal_imp + ".txt"))
+    t_w = float(cal_tab[-1, 0])
+    c_start = read_positions(os.path.join(d, cal_imp + ".pos.start"))
+    c_imp = read_positions(os.path.join(d, cal_imp + ".pos"))
+    cal_mass = mass[order]
+    c_disp, _ = displacement_error(c_start, c_imp, c_imp, cal_mass)
+    limit_ni = float(cal_tab[cal_tab[:, 1] > 0, 1].min())
+    calib = []
+    s_max = None
+    for S in [float(v) for v in args.scalings.split(",")]:
+        dt_e = args.explicit_safety * S * limit_ni
+        n_e = int(math.ceil(t_w / dt_e))
+        dt_e = t_w / n_e
+        name = "cal_explicit_S%.0e" % S
+        text = head(cal, args.temperature, "", scale=S, ni_only=True) + """timestep %s
+fix integ all nve/sphere
+thermo 1000
+run %d
+write_dump all custom %s.pos id x y z modify sort id format "%%d %%.17g %%.17g %%.17g"
+""" % (s.fmt(dt_e), n_e, name)
+        m = timed_run(text, d, name, 1, 7200, mpi_args)
+        c_exp = read_positions(os.path.join(d, name + ".pos"))
+        _, e_abs = displacement_error(c_start, c_imp, c_exp, cal_mass)
+        err = e_abs / c_disp
+        calib.append({"S": S, "dt": dt_e, "steps": n_e, "inertial_error": float(err), "wall": m["wall"]})
+        print("  S = %.1e: %d steps, inertial error (rms displacement) %.2f %%" % (S, n_e, 100 * err))
+        if err < 0.01:
+            s_max = S
+            break
+    res["calibration"] = {"window": t_w, "explicit_limit_ni": limit_ni, "rms_displacement": c_disp,
+                          "runs": calib, "S_max": s_max}
+    if s_max is None:
+        s_max = min(c["S"] for c in calib)
+        print("  no S below 1 %% error; using the smallest, %.1e (explicit cost then understated)" % s_max)
+    else:
+        print("  largest mass scaling with inertial error < 1 %%: S = %.1e" % s_max)
+
+    # 5. explicit cost on the composite
+    tab = imp[ranks[0]][1]
+    t_phys = tab[:, 0]
+    dts = np.diff(np.concatenate(([0.0], t_phys)))
+    lim = tab[:, 1]
+    lim_prev = np.concatenate(([lim[0]], lim[:-1]))  # the limit at the start of each step
+    n_explicit = float(np.sum(dts / (args.explicit_safety * s_max * lim_prev)))
+    dt_e0 = args.explicit_safety * s_max * lim[0]
+    exp = {}
+    for n in ranks:
+        name = "explicit_np%d" % n
+        text = head(data, args.temperature, "", scale=s_max) + """timestep %s
+fix integ all nve/sphere
+thermo 100
+run %d
+""" % (s.fmt(dt_e0), args.explicit_steps)
+        m = timed_run(text, d, name, n, 7200, mpi_args)
+        m["per_step_wall"] = m["wall"] / args.explicit_steps
+        m["per_step_cpu"] = m["cpu"] / args.explicit_steps
+        exp[n] = m
+    res["explicit"] = {"S": s_max, "dt_start": dt_e0, "steps_to_t_end": n_explicit,
+                       "timing_runs": exp}
+
+    # ratios
+    lines = []
+    lines.append("Implicit vs explicit, %d spheres (%.0f vol.%% Ni), T = %.0f K, to t = %.0f s"
+                 % (len(x0), 100 * vf, args.temperature, args.t_end))
+    lines.append("explicit: S = %.1e (largest with inertial error < 1 %%), dt = %.2f S x limit, "
+                 "%.3g steps to t_end (extrapolated from the implicit run's limits)"
+                 % (s_max, args.explicit_safety, n_explicit))
+    lines.append("%-5s %14s %14s %10s %12s %12s %10s %10s %10s" % (
+        "ranks", "evals expl", "evals impl", "ratio", "wall expl", "wall impl", "ratio", "MB expl", "MB impl"))
+    ratios = {}
+    for n in ranks:
+        mi, me = imp[n][0], exp[n]
+        wall_e = n_explicit * me["per_step_wall"]
+        cpu_e = n_explicit * me["per_step_cpu"]
+        r_eval = n_explicit / mi["evaluations"]
+        r_wall = wall_e / mi["wall"]
+        r_cpu = cpu_e / mi["cpu"]
+        ratios[n] = {"evaluations_explicit": n_explicit, "evaluations_implicit": mi["evaluations"],
+                     "evaluation_ratio": r_eval, "wall_explicit": wall_e, "wall_implicit": mi["wall"],
+                     "wall_ratio": r_wall, "cpu_ratio": r_cpu, "rss_explicit_mb": me["rss_mb"],
+                     "rss_implicit_mb": mi["rss_mb"]}
+        lines.append("%-5d %14.3g %14.3g %10.3g %11.3gs %11.3gs %10.3g %10.1f %10.1f" % (
+            n, n_explicit, mi["evaluations"], r_eval, wall_e, mi["wall"], r_wall, me["rss_mb"], mi["rss_mb"]))
+        lines.append("      (CPU time ratio %.3g; implicit: %d steps, %.3g s of CPU)" % (r_cpu, mi["steps"], mi["cpu"]))
+    res["ratios"] = ratios
+    rho = rho_curve(tab, rho0)
+    marks = [t for t in (1, 10, 60, 600, 3600) if t <= t_phys[-1]]
+    lines.append("relative density (from Rg, rho_0 = %.2f): " % rho0 +
+                 ", ".join("t=%gs %.4f" % (t, np.interp(t, t_phys, rho)) for t in marks))
+    lines.append("implicit accuracy vs reference (step bound %g, tol 1e-10): rms displacement error "
+                 "%.2f %% of the displacement, relative density %.5f vs %.5f"
+                 % (args.change / 4, 100 * res["implicit_accuracy"]["relative_displacement_error"],
+                    res["implicit_accuracy"]["rho_production"], res["implicit_accuracy"]["rho_reference"]))
+    text = "\n".join(lines)
+    print("\n" + text)
+    with open(os.path.join(d, "results.txt"), "w") as f:
+        f.write(text + "\n")
+    with open(os.path.join(d, "results.json"), "w") as f:
+        json.dump(res, f, indent=1, default=float)
+    print("\nwritten: %s/results.txt, results.json" % d)
+
+
+if __name__ == "__main__":
+    main()
