@@ -128,6 +128,22 @@ def main():
     results.append(r.returncode == 0)
     print(("  ok   " if r.returncode == 0 else "  FAIL ") + "unfix implicit, then another pair style runs")
 
+    # 6b. real masses, from rest: every free cluster keeps zero momentum
+    #     (the conjugate gradient alone would let whole clusters drift)
+    r = s.run(BASE + PAIR.format(kw=kw) + """dump dm all custom 40 mom.txt id mass vx vy vz
+dump_modify dm sort id format "%d %.17g %.17g %.17g %.17g"
+run 40
+""", d, "momentum", timeout=60)
+    header, a = s.read_dump(d + "/mom.txt")[40]
+    m = a[:, header.index("mass")]
+    v = a[:, [header.index(c) for c in ("vx", "vy", "vz")]]
+    p = np.abs((m[:, None] * v).sum(0)).max()
+    scale = (m * np.sqrt((v * v).sum(1))).sum()
+    ok = scale > 0 and p <= 1e-6 * scale
+    results.append(ok)
+    print(("  ok   " if ok else "  FAIL ") + "momentum of a free cluster from rest: |sum m v| = %.1e <= 1e-6 x "
+          "sum m|v| = %.1e (rounding of the forces; without the cluster projection O(1))" % (p, scale))
+
     # 7. tangentialRotation on: spin is an implicit degree of freedom; the
     #    contact forces and torques then conserve the angular momentum exactly
     #    (moment balance), so L stays constant while the motion is damped.

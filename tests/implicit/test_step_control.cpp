@@ -105,3 +105,52 @@ TEST(Options, RoundTripThroughTheRestartArray) {
 }
 
 }  // namespace
+
+#include "rigid_modes.h"
+
+namespace {
+
+using sinter::implicit::ClusterLabels;
+using sinter::implicit::ClusterSums;
+
+TEST(ClusterLabels, SmallestLabelPerClusterAndGhostCopies) {
+  // spheres 0..5; contacts 0-1, 1-2, 3-4; 5 alone. Labels = global ids
+  ClusterLabels c;
+  c.reset(6);
+  c.unite(0, 1);
+  c.unite(2, 1);
+  c.unite(3, 4);
+  std::vector<double> labels = {17, 9, 30, 4, 8, 2};
+  c.spreadMinimum(labels);
+  EXPECT_EQ(labels, (std::vector<double>{9, 9, 9, 4, 4, 2}));
+}
+
+TEST(ClusterSums, RecordsRoundTripAndCorrectMomentum) {
+  std::map<double, ClusterSums> a, b;
+  a[3.0].mass = 2.0;
+  a[3.0].momentum[0] = 1.0;
+  a[3.0].force[0] = 4.0;
+  a[3.0].count = 2;
+  b[3.0].mass = 2.0;
+  b[3.0].momentum[0] = 1.0;
+  b[3.0].count = 1;
+  b[7.0].mass = 1.0;
+  b[7.0].count = 1;
+  std::vector<double> ra, rb, all;
+  sinter::implicit::flatten(a, ra);
+  sinter::implicit::flatten(b, rb);
+  all = ra;
+  all.insert(all.end(), rb.begin(), rb.end());
+  std::map<double, ClusterSums> g;
+  sinter::implicit::accumulate(all, g);
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_DOUBLE_EQ(g[3.0].mass, 4.0);
+  EXPECT_DOUBLE_EQ(g[3.0].momentum[0], 2.0);
+  EXPECT_DOUBLE_EQ(g[3.0].count, 3.0);
+  // after the shift, sum m dv = dt sum f: (2 + 4 s) = 0.5 * 4 -> s = 0
+  double s[3];
+  sinter::implicit::correction(g[3.0], 0.5, s);
+  EXPECT_DOUBLE_EQ(g[3.0].momentum[0] + g[3.0].mass * s[0], 0.5 * g[3.0].force[0]);
+}
+
+}  // namespace
