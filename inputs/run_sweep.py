@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""Free sintering of Ni/Al2O3 compacts over the composition range of Besler et
+al. 2016 (100 ... 0 vol.% Ni) with the sintering plugin: green compacts,
+sintering runs, analysis, figures and summary.md.
+
+  ./sinter run [options]        (calls: run_sweep.py --build BUILD --out results ...)
+
+Examples
+  ./sinter run                                  default sweep (about 15 min on 2 cores)
+  ./sinter run --mixed-rule slow,fast           two mixed-contact rules + sensitivity
+  ./sinter run --compositions 0,60 --time 1e4   a subset, shorter physical time
+  ./sinter run --full --ranks 8                 a real study: 20000 particles per run
+See docs/sweep.md for the physics, the choices and the results.
+"""
+import argparse
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+
+from sweep.sweep import SweepOptions, STUDY_COMPOSITIONS, run_sweep  # noqa: E402
+from sweep.integrators import NAMES as INTEGRATORS, DEFAULT as DEFAULT_INTEGRATOR  # noqa: E402
+
+ROOT = os.path.dirname(HERE)
+
+# Default size: the whole sweep (8 compositions and the inertial-error check
+# of two of them) in about 15 minutes on 2 cores (docs/sweep.md, "Run times").
+DEFAULT_PARTICLES = 1000
+FULL_PARTICLES = 20000
+RULES = ("slow", "fast", "geometric", "rigid", "explicit")
+
+
+def temperature_kelvin(text):
+    """'1400C', '1673.15K' or a bare number in kelvin."""
+    t = text.strip().upper()
+    try:
+        if t.endswith("C"):
+            return float(t[:-1]) + 273.15
+        if t.endswith("K"):
+            return float(t[:-1])
+        return float(t)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"temperature '{text}': use e.g. 1400C or 1673K")
+
+
+def number_list(text):
+    try:
+        return tuple(float(x) for x in text.split(",") if x.strip())
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}': a comma-separated list of numbers")
+
+
+def rule_list(text):
+    rules = tuple(r.strip() for r in text.split(",") if r.strip())
+    for r in rules:
+        if r not in RULES:
+            raise argparse.ArgumentTypeError(f"mixed rule '{r}': one of {', '.join(RULES)}")
+    if len(set(rules)) != len(rules):
+        raise argparse.ArgumentTypeError("a mixed rule is named twice")
+    return rules
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter,
+                                epilog=__doc__.split("\n\n", 1)[1])
+    p.add_argument("--build", default=os.path.join(ROOT, "build"),
+                   help="build directory with bin/liggghts-sinter (default: %(default)s)")
+    p.add_argument("--out", default=os.path.join(ROOT, "results"),
+                   help="output directory (default: %(default)s)")
+    p.add_argument("--particles", type=int, default=None,
+                   help=f"particles per composition (default {DEFAULT_PARTICLES}; "
+                        f"--full: {FULL_PARTICLES})")
+    p.add_argument("--temperature", type=temperature_kelvin, default=1400 + 273.15,
+                   help="sintering temperature, e.g. 1400C or 1673K (default 1400C)")
+    p.add_argument("--mixed-rule", type=rule_list, default=("slow",),
+                   help="mixed Ni-Al2O3 contact rule(s), comma-separated: "
+                        f"{', '.join(RULES)} (default slow; see inputs/materials.in)")
+    p.add_argument("--ranks", type=int, default=None,
+                   help="MPI ranks per sintering run (default 1; --full: all cores)")
+    p.add_argument("--jobs", type=int, default=None,
+                   help="compositions run at the same time (default: cores / ranks)")
+    p.add_argument("--full", action="store_true",
+                   help=f"full size for real studies: {FULL_PARTICLES} particles per "
+                        "composition under mpirun on all cores, eps halved")
+    p.add_argument("--compositions", type=number_list, default=STUDY_COMPOSITIONS,
+                   help="Ni vol.%% of the solid, comma-separated (default "
+                        + ",".join(f"{c:g}" for c in STUDY_COMPOSITIONS) + ")")
+    p.add_argument("--time", type=float, default=2.0e5,
+                   help="physical time limit [s] (default %(default)g); runs also stop at "
+                        "--stop-density")
+    p.add_argument("--stop-density", type=float, default=0.90,
+                   help="stop at this lens-corrected relative density (default %(default)g)")
+    p.add_argument("--integrator", choices=INTEGRATORS, default=DEFAULT_INTEGRATOR,
+                   help="time integration (default %(default)s)")
+    p.add_argument("--eps", type=float, default=None,
+                   help="explicit integrator: time step / time (default 2e-3; --full: 1e-3)")
+    p.add_argument("--inertia-check", type=number_list, default=None,
+                   help="compositions repeated with half the mass scaling to measure the "
+                        "inertial error (default 40,100; 'none' is an empty list: '')")
+    p.add_argument("--r-ni", type=float, default=0.5e-6, help="Ni radius [m] (default 0.5e-6)")
+    p.add_argument("--r-al", type=float, default=0.5e-6,
+                   help="Al2O3 radius [m] (default 0.5e-6)")
+    p.add_argument("--green-density", type=float, default=0.60,
+                   help="green density (default %(default)g)")
+    p.add_argument("--seed", type=int, default=1, help="packing seed (default 1)")
+    p.add_argument("--max-wall", type=float, default=None,
+                   help="stop each run after this many seconds of wall time")
+    p.add_argument("--quiet", action="store_true", help="no progress output")
+    a = p.parse_args(argv)
+    cores = os.cpu_count() or 1
+    if a.particles is None:
+        a.particles = FULL_PARTICLES if a.full else DEFAULT_PARTICLES
+    if a.ranks is None:
+        a.ranks = cores if a.full else 1
+    if a.jobs is None:
+        a.jobs = max(1, cores // a.ranks)
+    if a.eps is None:
+        a.eps = 1e-3 if a.full else 2e-3
+    if a.inertia_check is None:
+        a.inertia_check = (40.0, 100.0)
+    if a.particles < 20:
+        p.error("--particles must be at least 20")
+    for c in a.compositions + a.inertia_check:
+        if not 0 <= c <= 100:
+            p.error(f"composition {c:g}: Ni vol.% must be within 0..100")
+    return a
+
+
+def main(argv=None):
+    a = parse_args(sys.argv[1:] if argv is None else argv)
+    opts = SweepOptions(out=os.path.abspath(a.out), build=os.path.abspath(a.build),
+                        compositions=tuple(a.compositions), rules=a.mixed_rule,
+                        particles=a.particles, r_ni=a.r_ni, r_al=a.r_al,
+                        green_density=a.green_density, seed=a.seed,
+                        temperature=a.temperature, t_end=a.time, rho_stop=a.stop_density,
+                        ranks=a.ranks, jobs=a.jobs, integrator=a.integrator, eps=a.eps,
+                        max_wall=a.max_wall, inertia_check=tuple(a.inertia_check),
+                        quiet=a.quiet)
+    try:
+        run_sweep(opts)
+    except KeyboardInterrupt:
+        print("[sweep] interrupted; finished compositions are kept and skipped next time",
+              file=sys.stderr)
+        return 130
+    except Exception as e:  # a clear one-line reason, the details in the run's log
+        print(f"[sweep] failed: {e}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

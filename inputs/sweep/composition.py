@@ -1,0 +1,239 @@
+"""One sintering run of one composition, written as it goes.
+
+Files in the run directory:
+  green.data           the green compact (inputs/packing.in)
+  green.json           its measured properties (counts, density, overlaps)
+  series.csv           one row per segment, appended and flushed as the run goes
+  snapshots/           contact dumps at a few times (analysis input), the last one
+  log.liggghts         LIGGGHTS' log (thermo: step, physical time, raw density)
+  done.json            written last: the run is complete (the sweep skips it)
+A run that is stopped keeps series.csv up to its last segment; the sweep
+starts it again from the green compact (done.json is missing).
+"""
+import csv
+import json
+import math
+import os
+import shutil
+import time
+from dataclasses import dataclass, field, asdict
+
+import numpy as np
+
+from analysis.configuration import read_data_file, read_contacts_dump, read_atoms_dump
+from analysis.contacts import contacts_from_dump, configuration_from_dump
+from analysis.coordination import acn
+from analysis.connectivity import phase_connectivity
+from analysis.density import relative_density, raw_relative_density
+from analysis.geometry import sphere_volume
+from analysis.necks import mean_ncr
+from analysis.phases import CONTACT_TYPES, NI, AL
+
+from .materials import parse_material_line, MATERIAL_EXPRESSION
+from .session import LiggghtsSession
+from .explicit import ContactLaws, contact_mechanics, start_time, sintering_stress
+
+INPUTS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+SERIES_COLUMNS = (
+    ["segment", "step", "time", "dt", "rho", "rho_raw", "box_edge", "shrinkage",
+     "pressure", "stress_residual", "rate", "S_min", "S_median", "S_max", "ke", "n_contacts",
+     "acn"] + [f"acn_{c}" for c in CONTACT_TYPES] +
+    ["ncr"] + [f"ncr_{c}" for c in CONTACT_TYPES] +
+    [f"capped_{c}" for c in CONTACT_TYPES] +
+    ["ni_cluster", "ni_rank", "al_cluster", "al_rank", "wall"])
+
+
+@dataclass
+class RunSettings:
+    temperature: float = 1673.15     # K
+    mixed_rule: str = "slow"
+    t_end: float = 1.0e5             # s
+    rho_stop: float = 0.90           # stop at this (lens-corrected) relative density
+    ranks: int = 1
+    max_wall: float = None           # s, stop a run after this much wall time
+    snapshot_every: int = 20         # keep every n-th contact dump
+    connectivity_every: int = 5      # connectivity every n-th segment (and the last)
+    skin_factor: float = 0.2         # neighbour skin / mean radius
+
+
+def _nan(x):
+    return "" if x is None or (isinstance(x, float) and not math.isfinite(x)) else x
+
+
+class SeriesWriter:
+    def __init__(self, path):
+        self.f = open(path, "w", newline="")
+        self.w = csv.DictWriter(self.f, fieldnames=SERIES_COLUMNS)
+        self.w.writeheader()
+        self.f.flush()
+
+    def row(self, values):
+        self.w.writerow({k: _nan(values.get(k)) for k in SERIES_COLUMNS})
+        self.f.flush()
+
+    def close(self):
+        self.f.close()
+
+
+def configuration_at(reference, atoms):
+    """The reference particles (ids, types, radii) at the dumped positions."""
+    from analysis.configuration import Configuration
+    if not np.array_equal(atoms["ids"], reference.ids):
+        raise ValueError("the atom dump does not hold the particles of the green compact")
+    return Configuration(box_lo=atoms["box_lo"], box_len=atoms["box_len"], ids=reference.ids,
+                         types=reference.types, radii=reference.radii,
+                         positions=atoms["positions"], densities=reference.densities)
+
+
+def analyse_snapshot(reference, dump, cap_factors, with_connectivity=True, atoms=None):
+    """Density, ACN, NCR and connectivity of one contact dump (and atom dump)."""
+    cfg = (configuration_at(reference, atoms) if atoms is not None
+           else configuration_from_dump(reference, dump))
+    con = contacts_from_dump(cfg, dump)
+    out = {"rho": relative_density(cfg, con), "rho_raw": raw_relative_density(cfg),
+           "n_contacts": con.n, "box_edge": cfg.volume ** (1.0 / 3.0)}
+    a = acn(cfg, con)
+    out["acn"] = a["all"]
+    for c in CONTACT_TYPES:
+        out[f"acn_{c}"] = a[c]
+    n = mean_ncr(cfg, con, cap_factors)
+    out["ncr"] = n["all"]
+    for c in CONTACT_TYPES:
+        out[f"ncr_{c}"] = n[c]
+    if with_connectivity:
+        for key, phase in (("ni", NI), ("al", AL)):
+            pc = phase_connectivity(cfg, con, phase)
+            out[f"{key}_cluster"] = pc.largest_fraction
+            out[f"{key}_rank"] = pc.spanning_rank
+    return out, cfg, con
+
+
+def run_composition(run_dir, data_file, build_dir, settings, integrator, progress=print,
+                    label="", extra=None):
+    """Sinters one green compact; returns the summary dict, which is also
+    written (with 'extra' merged in) to done.json once the run is complete."""
+    os.makedirs(run_dir, exist_ok=True)
+    snap_dir = os.path.join(run_dir, "snapshots")
+    dump_dir = os.path.join(run_dir, "dumps")
+    for d in (snap_dir, dump_dir):
+        shutil.rmtree(d, ignore_errors=True)
+        os.makedirs(d)
+    done_path = os.path.join(run_dir, "done.json")
+    if os.path.exists(done_path):
+        os.remove(done_path)
+
+    reference = read_data_file(data_file)
+    mean_r = float(reference.radii.mean())
+    variables = dict(dataFile=os.path.abspath(data_file), inputsDir=INPUTS,
+                     temperature=repr(settings.temperature), mixedRule=settings.mixed_rule,
+                     nSeg=integrator.settings.steps_per_segment, dumpDir=dump_dir,
+                     skin=repr(settings.skin_factor * mean_r))
+    wall0 = time.time()
+    series = SeriesWriter(os.path.join(run_dir, "series.csv"))
+    reason = "unknown"
+    summary = {}
+    session = LiggghtsSession(build_dir, run_dir, ranks=settings.ranks, variables=variables)
+    try:
+        session.send(f"include {os.path.join(INPUTS, 'sintering.in')}")
+        materials = parse_material_line(session.sync(MATERIAL_EXPRESSION),
+                                        settings.temperature)
+        laws = ContactLaws.from_materials(materials)
+        cap_factors = {c: float(laws.cmax[k]) for k, c in enumerate(CONTACT_TYPES)}
+        reference.densities = np.array([materials.density[int(t)] for t in reference.types])
+        masses = reference.densities * sphere_volume(reference.radii)
+
+        state = integrator.start(session, dump_dir)
+        dump = read_contacts_dump(state["dump"])
+        atoms = _atoms(state)
+        values, cfg, con = analyse_snapshot(reference, dump, cap_factors, atoms=atoms)
+        edge0 = values["box_edge"]
+        t = start_time(cfg, con, laws, integrator.settings)
+        _keep(state, snap_dir, True)
+        row = dict(values, segment=0, step=0, time=0.0, shrinkage=0.0,
+                   pressure=state["pNow"], rate=0.0, ke=state["ke"],
+                   wall=time.time() - wall0)
+        series.row(row)
+        summary.update(label=label, rho0=values["rho"], t0=t)
+        sig0 = sintering_stress(cfg, con, laws, contact_mechanics(cfg, con, laws), cfg.volume)
+        k = 0
+        last_print = 0.0
+        while True:
+            state, plan, mech = integrator.advance(t, state, cfg, con, laws, masses)
+            k += 1
+            t += plan.dt * plan.steps
+            dump = read_contacts_dump(state["dump"])
+            atoms = _atoms(state)
+            conn = (k % settings.connectivity_every == 0)
+            values, cfg, con = analyse_snapshot(reference, dump, cap_factors, conn, atoms)
+            if not conn and (values["rho"] >= settings.rho_stop or t >= settings.t_end):
+                values, cfg, con = analyse_snapshot(reference, dump, cap_factors, True, atoms)
+            now_mech = contact_mechanics(cfg, con, laws)
+            cmech = _capped_fractions(con.type_codes(cfg.types), now_mech)
+            sig = sintering_stress(cfg, con, laws, now_mech, cfg.volume)
+            row = dict(values, **cmech, segment=k, step=state["step"], time=t, dt=plan.dt,
+                       shrinkage=1.0 - values["box_edge"] / edge0, pressure=state["pAvg"],
+                       stress_residual=abs(state["pAvg"]) / sig if sig > 0 else float("nan"),
+                       rate=plan.rate, S_min=float(plan.scaling.min()),
+                       S_median=float(np.median(plan.scaling)),
+                       S_max=float(plan.scaling.max()), ke=state["ke"],
+                       wall=time.time() - wall0)
+            series.row(row)
+            stop = None
+            if values["rho"] >= settings.rho_stop:
+                stop = f"reached relative density {settings.rho_stop:g}"
+            elif t >= settings.t_end:
+                stop = f"reached the time limit {settings.t_end:g} s"
+            elif sig < 1e-3 * sig0:
+                stop = "sintering ended (every neck past c_max)"
+            elif settings.max_wall and time.time() - wall0 > settings.max_wall:
+                stop = f"wall-time limit {settings.max_wall:g} s"
+            _keep(state, snap_dir, stop or k % settings.snapshot_every == 0)
+            now = time.time() - wall0
+            if stop or now - last_print > 10.0:
+                progress(f"{label} seg {k:4d} t = {t:10.4g} s  rho = {values['rho']:.4f}  "
+                         f"ACN = {values['acn']:.2f}  wall {now:6.1f} s")
+                last_print = now
+            if stop:
+                reason = stop
+                break
+        summary.update(rho_final=values["rho"], time_final=t, segments=k,
+                       steps=state["step"], reason=reason, wall=time.time() - wall0,
+                       shrinkage_final=row["shrinkage"])
+    finally:
+        series.close()
+        session.kill() if reason == "unknown" else session.close()
+        shutil.rmtree(dump_dir, ignore_errors=True)
+    summary.update(extra or {})
+    tmp = done_path + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(summary, f, indent=1)
+    os.replace(tmp, done_path)
+    return summary
+
+
+def _atoms(state):
+    """The atom dump, with the box from the driver's full-precision state (the
+    dump header has only 6 digits)."""
+    atoms = read_atoms_dump(state["atoms"])
+    atoms["box_lo"] = np.array([state["xlo"], state["ylo"], state["zlo"]])
+    atoms["box_len"] = np.array([state["lx"], state["ly"], state["lz"]])
+    return atoms
+
+
+def _keep(state, snap_dir, keep):
+    """Moves the segment's dumps to snapshots/ (keep) or deletes them."""
+    for key in ("dump", "atoms"):
+        if keep:
+            shutil.move(state[key], os.path.join(snap_dir, os.path.basename(state[key])))
+        else:
+            os.remove(state[key])
+
+
+def _capped_fractions(codes, mech):
+    """Fraction of the contacts of each type past the end of sintering."""
+    out = {}
+    for k, c in enumerate(CONTACT_TYPES):
+        sel = codes == k
+        out[f"capped_{c}"] = float(mech.capped[sel].mean()) if sel.any() else float("nan")
+    return out

@@ -1,0 +1,377 @@
+"""The explicit integrator of the sweep: LIGGGHTS' fix nve/sphere, driven in
+short segments with a logarithmic time step, per-particle mass scaling and a
+stress-controlled periodic box.
+
+Why (docs/sweep.md, "Time integration"). With literature data the diffusion
+parameters of Ni and Al2O3 differ by 1e4-1e6 at one temperature, so a single
+mass-scaling factor S is either far too large for the fast phase (its motion
+becomes inertial) or forces a time step 1e4-1e6 times too small for the slow
+one. Instead, in every segment:
+
+  dt   = eps * t                      (t: physical time at the segment start)
+  S_i  = max( dt D_i / (f m_i),  dt^2 K_i / (2 f^2 m_i) )
+
+with D_i the sum of the normal and tangential viscosities of particle i's
+contacts, K_i the sum of the elastic stiffnesses 2 E* a_cap of its contacts
+past the end of sintering, m_i its real mass and f < 1 a stability margin;
+D_i and K_i are taken for the necks predicted at the end of the segment
+(contact_mechanics, horizon), since a young neck stiffens quickly. New
+contacts are not known in advance: a light (fast-phase) particle that runs
+into a slow-phase neighbour is stopped by a neck whose viscosity grows as xi^2,
+which can exceed what its own necks required; no scaled mass is therefore
+allowed below a fraction 'mass_contrast' of the heaviest (mass_scaling).
+Every particle then relaxes viscously in S_i m_i / D_i = dt / f, a fixed
+small fraction of the physical time, whatever its phase: the lag behind the
+inertia-free (quasi-static) motion is of order eps / f for every particle, and
+explicit stability holds because the largest eigenvalue of M^-1 C is at most
+max_i 2 D_i / (S_i m_i) = 2 f / dt (Gershgorin). This is dynamic relaxation
+with per-node fictitious masses. The inertial error is measured by halving eps
+(which halves every S_i and dt): docs/sweep.md gives the numbers.
+
+Free sintering: the box follows the stress. The box strain rate -c (all three
+axes, fix deform trate, remap v so that the velocities are the real ones and
+the periodic images move with the box) is chosen before each segment so that
+the mean (virial) pressure P (< 0 is tension) would vanish at its end:
+    P_end = P + B (c_new - c_base) + K c_new T_seg = 0
+    c_new = (B c_base - g P) / (B + K T_seg),   c_base = c (t_old/t_new)^(2/3)
+with B the viscous bulk response dP/dc of the contacts, K the elastic one
+dP/de of the contacts past the end of sintering, T_seg the segment time and
+g <= 1 a gain; c_base follows a self-similar neck growth (shrinkage ~ t^(1/3)).
+B and K start from their affine (Voigt) bounds, sum eta_n l^2 / (3V) and
+sum k l^2 / (3V); a disordered packing whose particles can slide is softer by
+orders of magnitude, so both are multiplied by a factor m <= 1 that is adapted:
+divided by 1.25 while P keeps its sign, doubled when it changes sign; one
+update changes c by at most |c_base| (once c is non-zero).
+The change of c is also given to the particles as an affine velocity field, so
+that the interior does not have to learn it from the boundary. The residual
+|P| / sigma_s (sigma_s = sum F_s l / (3V), the sintering stress) is written to
+the series as a check.
+"""
+import math
+import os
+from dataclasses import dataclass
+
+import numpy as np
+
+from analysis.phases import CONTACT_TYPES
+
+
+@dataclass
+class ExplicitSettings:
+    eps: float = 2e-3            # dt / t
+    stability: float = 0.5       # f: dt = f * (smallest S_i m_i / D_i)
+    steps_per_segment: int = 50  # t grows by about eps * steps per segment
+    box_gain: float = 0.5        # g of the box controller
+    rate_exponent: float = 2.0 / 3.0  # feed-forward c ~ t^-exponent
+    start_factor: float = 0.02   # t0 = start_factor * (fastest neck doubling time)
+    mass_contrast: float = 0.01  # lightest scaled mass / heaviest (see mass_scaling)
+
+
+@dataclass
+class ContactLaws:
+    """Per contact type (CONTACT_TYPES order) arrays of the law parameters."""
+    gamma: np.ndarray
+    delta: np.ndarray
+    eta: np.ndarray
+    cmax: np.ndarray
+    estar: np.ndarray
+
+    @classmethod
+    def from_materials(cls, materials):
+        laws = materials.law_list()
+        return cls(*(np.array([getattr(l, k) for l in laws])
+                     for k in ("gamma", "delta", "eta", "cmax", "estar")))
+
+
+@dataclass
+class ContactMechanics:
+    """The per-contact and per-particle quantities the integrator needs."""
+    eta_n: np.ndarray        # per contact [N s/m]
+    eta_t: np.ndarray
+    stiffness: np.ndarray    # 2 E* a_cap for contacts past the cap, else 0
+    capped: np.ndarray       # bool per contact
+    damping: np.ndarray      # D_i per particle
+    elastic: np.ndarray      # K_i per particle
+
+
+def contact_mechanics(config, contacts, laws, horizon=0.0):
+    """Viscosities and stiffnesses of the sintering law (MODEL.md section 2).
+
+    horizon > 0: of the necks as they will be after that time if each grew
+    like a free pair (MODEL.md section 6: h^3 -> h^3 + 27 gamma Delta t / (8 R*)).
+    A packing constrains its necks, so this over-predicts them; the mass scaling
+    uses it so that a tiny neck, which grows fast and stiffens as a^4, cannot
+    make its particle unstable within the segment.
+    """
+    codes = contacts.type_codes(config.types)
+    ri = config.radii[contacts.i]
+    rj = config.radii[contacts.j]
+    rs = ri * rj / (ri + rj)
+    a2 = 4.0 * rs * np.maximum(contacts.overlap, 0.0)
+    if contacts.neck_sq is not None:
+        a2 = np.maximum(a2, contacts.neck_sq)
+    if horizon > 0.0:
+        h = a2 / (4.0 * rs)
+        growth = 27.0 * laws.gamma[codes] * laws.delta[codes] * horizon / (8.0 * rs)
+        a2 = 4.0 * rs * np.cbrt(h ** 3 + growth)
+    cmax = laws.cmax[codes]
+    cap2 = 8.0 * cmax * rs * rs
+    capped = (cmax > 0) & (a2 >= cap2)
+    a2 = np.where(capped, cap2, a2)
+    delta = laws.delta[codes]
+    eta_n = math.pi * a2 * a2 / (8.0 * delta)
+    eta_t = laws.eta[codes] * math.pi * a2 * 4.0 * rs * rs / (8.0 * delta)
+    k = np.where(capped, 2.0 * laws.estar[codes] * np.sqrt(cap2), 0.0)
+    n = config.n
+    D = np.zeros(n)
+    K = np.zeros(n)
+    for idx in (contacts.i, contacts.j):
+        np.add.at(D, idx, eta_n + eta_t)
+        np.add.at(K, idx, k)
+    return ContactMechanics(eta_n, eta_t, k, capped, D, K)
+
+
+def neck_doubling_times(config, contacts, laws):
+    """Per contact, the time in which a free pair would double h^3 (MODEL.md 6):
+    t* = 8 R* h0^3 / (27 gamma Delta); inf where gamma = 0."""
+    codes = contacts.type_codes(config.types)
+    ri = config.radii[contacts.i]
+    rj = config.radii[contacts.j]
+    rs = ri * rj / (ri + rj)
+    h0 = np.maximum(contacts.overlap, 1e-6 * rs)
+    g = laws.gamma[codes]
+    with np.errstate(divide="ignore"):
+        return np.where(g > 0, 8.0 * rs * h0 ** 3 / (27.0 * np.where(g > 0, g, 1.0)
+                                                      * laws.delta[codes]), np.inf)
+
+
+def start_time(config, contacts, laws, settings):
+    """t0: a small fraction of the median doubling time of the fastest class."""
+    t = neck_doubling_times(config, contacts, laws)
+    codes = contacts.type_codes(config.types)
+    best = np.inf
+    for k in range(len(CONTACT_TYPES)):
+        sel = (codes == k) & np.isfinite(t)
+        if sel.any():
+            best = min(best, float(np.median(t[sel])))
+    if not np.isfinite(best):
+        raise ValueError("no sintering contact in the green compact")
+    return settings.start_factor * best
+
+
+def mass_scaling(dt, masses, types, mech, stability, contrast=0.01):
+    """Per-particle factors S_i >= 1 (see the module docstring).
+
+    contrast: no scaled mass below contrast * the largest one. A light particle
+    that runs into a neighbour through a new slow (alumina-like) neck would be
+    stopped by a viscosity that grows as xi^2 (and the tangential one as xi)
+    faster than its own necks allow for; keeping every mass within a factor
+    1/contrast of the heaviest keeps such collisions stable (docs/sweep.md).
+    Particles without contacts get the largest factor of their phase."""
+    f = stability
+    S = np.maximum(dt * mech.damping / (f * masses),
+                   dt * dt * mech.elastic / (2.0 * f * f * masses))
+    free = S <= 0
+    S = np.maximum(S, 1.0)     # never lighter than the real particle
+    if free.any():
+        for t in np.unique(types):
+            sel = types == t
+            ref = S[sel & ~free]
+            fill = ref.max() if ref.size else (S[~free].max() if (~free).any() else 1.0)
+            S[sel & free] = fill
+    M = S * masses
+    S = np.maximum(S, contrast * M.max() / masses)
+    return S
+
+
+def sintering_stress(config, contacts, laws, mech, volume):
+    """sigma_s = sum F_s l / (3V) over the contacts that still sinter [Pa]
+    (the magnitude of the tension they exert on a box held fixed)."""
+    codes = contacts.type_codes(config.types)
+    ri = config.radii[contacts.i]
+    rj = config.radii[contacts.j]
+    rs = ri * rj / (ri + rj)
+    fs = np.where(mech.capped, 0.0, 2.25 * math.pi * rs * laws.gamma[codes])
+    l = np.linalg.norm(contacts.bond, axis=1)
+    return float(np.sum(fs * l)) / (3.0 * volume)
+
+
+class BoxController:
+    """Compaction rate c of the periodic box for zero mean stress (docstring
+    of this module)."""
+
+    def __init__(self, gain=0.5, exponent=2.0 / 3.0):
+        self.gain = gain
+        self.exponent = exponent
+        self.rate = 0.0
+        self.estimate = None
+        self.last_sign = 0
+
+    def update(self, pressure, viscous_bound, elastic_bound, seg_time, t_old, t_new):
+        """New rate from the pressure P at the end of the last segment.
+        viscous_bound: affine B [Pa s]; elastic_bound: affine K [Pa]."""
+        if pressure is None or not np.isfinite(pressure):
+            return self.rate
+        feed = (t_old / t_new) ** self.exponent if t_old > 0 else 1.0
+        base = self.rate * feed
+        if not (viscous_bound > 0 or elastic_bound > 0):
+            return base
+        if self.estimate is None:
+            self.estimate = 1.0          # the multiplier m
+        sign = int(np.sign(pressure))
+        if sign != 0 and sign == self.last_sign:
+            self.estimate /= 1.25
+        elif sign != 0 and sign == -self.last_sign:
+            self.estimate *= 2.0
+        self.estimate = min(max(self.estimate, 1e-9), 1.0)
+        if sign != 0:
+            self.last_sign = sign
+        m = self.estimate
+        B = m * viscous_bound
+        K = m * elastic_bound
+        new = (B * base - self.gain * pressure) / (B + K * seg_time)
+        if base != 0.0:
+            new = max(base - abs(base), min(base + abs(base), new))
+        self.rate = new
+        return self.rate
+
+
+def affine_bulk_response(contacts, mech, volume):
+    """(B, K): d(pressure)/d(compaction rate) of the viscous contacts and
+    d(pressure)/d(compaction strain) of the elastic ones, for an affine field."""
+    l2 = np.einsum("ij,ij->i", contacts.bond, contacts.bond)
+    B = float(np.sum(mech.eta_n * l2)) / (3.0 * volume)
+    K = float(np.sum(mech.stiffness * l2)) / (3.0 * volume)
+    return B, K
+
+
+@dataclass
+class SegmentPlan:
+    dt: float
+    steps: int
+    scaling: np.ndarray      # S_i
+    rate: float              # compaction rate c [1/s] (box strain rate -c)
+    rate_change: float       # c_new - c_old (given to the particles as a kick)
+
+
+def plan_segment(t, config, contacts, laws, masses, pressure, box, settings, volume):
+    """Everything the next segment needs, from the state at time t.
+    box: the BoxController (updated here)."""
+    mech = contact_mechanics(config, contacts, laws)
+    dt = settings.eps * t
+    seg_time = dt * settings.steps_per_segment
+    predicted = contact_mechanics(config, contacts, laws, horizon=seg_time)
+    S = mass_scaling(dt, masses, config.types, predicted, settings.stability,
+                     settings.mass_contrast)
+    B, K = affine_bulk_response(contacts, mech, volume)
+    old_rate = box.rate
+    new_rate = box.update(pressure, B, K, seg_time, t, t + seg_time)
+    return SegmentPlan(dt=dt, steps=settings.steps_per_segment, scaling=S,
+                       rate=new_rate, rate_change=new_rate - old_rate), mech
+
+
+def write_atomfile(path, ids, values):
+    """A LAMMPS 'variable atomfile' file: count, then 'id value' lines."""
+    with open(path, "w") as f:
+        f.write(f"# per-atom values\n{len(ids)}\n")
+        for i, v in zip(ids, values):
+            f.write(f"{int(i)} {v:.10e}\n")
+
+
+def segment_commands(k, plan, t, step, box_lo, box_len, mass_file, momentum_file=None):
+    """LIGGGHTS commands of one segment (after the state at 'step', time t).
+
+    momentum_file: per-atom min(1, S_old / S_new); the velocities are scaled by
+    it so that a growing mass scaling keeps each particle's momentum (keeping
+    the velocity instead would pump energy into weakly damped elastic modes
+    every time S grows); a falling one keeps the velocity."""
+    cmds = []
+    if momentum_file:
+        cmds += [f"variable pS{k} atomfile {momentum_file}"]
+        cmds += [f"variable pS{k}{a} atom v{a}*v_pS{k}" for a in "xyz"]
+        cmds += [f"velocity all set v_pS{k}x v_pS{k}y v_pS{k}z"]
+        cmds += [f"variable pS{k}{a} delete" for a in "xyz"] + [f"variable pS{k} delete"]
+    # 'set ... mass', not 'set ... density': LIGGGHTS 3.8 checks an unset value
+    # when the density comes from a variable and fails at random (set.cpp)
+    cmds += [f"variable mS{k} atomfile {mass_file}",
+             f"set group all mass v_mS{k}",
+             f"variable mS{k} delete",
+             f"timestep {plan.dt:.10e}"]
+    if plan.rate_change != 0.0:
+        for ax, (v, x) in enumerate((("vx", "x"), ("vy", "y"), ("vz", "z"))):
+            lo = box_lo[ax]
+            hi = box_lo[ax] + box_len[ax]
+            c = 0.5 * (lo + hi)
+            vlo = -plan.rate_change * (lo - c)
+            vhi = -plan.rate_change * (hi - c)
+            cmds.append(f"velocity all ramp {v} {vlo:.10e} {vhi:.10e} {x} {lo:.10e} "
+                        f"{hi:.10e} sum yes units box")
+    cmds += ["velocity all zero linear",
+             "unfix boxRate" if k > 0 else "",
+             f"fix boxRate all deform 1 x trate {-plan.rate:.10e} y trate {-plan.rate:.10e} "
+             f"z trate {-plan.rate:.10e} remap v",
+             f"variable tPhys equal {t:.10e}+(step-{step})*{plan.dt:.10e}",
+             f"run {plan.steps} post no"]
+    return [c for c in cmds if c]
+
+
+# words of the sync line after each segment, in order
+STATE_FIELDS = ("step", "xlo", "ylo", "zlo", "lx", "ly", "lz", "pAvg", "pNow", "ke", "rhoRaw")
+STATE_EXPRESSION = ("$(step) $(xlo) $(ylo) $(zlo) $(lx) $(ly) $(lz) $(f_pAvg) $(c_pVir) "
+                    "$(ke) $(v_rhoRaw)")
+STATE_EXPRESSION_FIRST = ("$(step) $(xlo) $(ylo) $(zlo) $(lx) $(ly) $(lz) $(c_pVir) $(c_pVir) "
+                          "$(ke) $(v_rhoRaw)")
+
+
+class ExplicitIntegrator:
+    """Drives one LIGGGHTS session segment by segment (see module docstring)."""
+    name = "explicit"
+
+    def __init__(self, settings=None):
+        self.settings = settings or ExplicitSettings()
+
+    def describe(self):
+        s = self.settings
+        return (f"explicit (fix nve/sphere), dt = {s.eps:g} t, per-particle mass scaling "
+                f"with stability margin f = {s.stability:g}, {s.steps_per_segment} steps "
+                f"per segment, box gain {s.box_gain:g}")
+
+    def start(self, session, dump_dir):
+        """After sintering.in: the initial contacts (step 0) and state."""
+        self.session = session
+        self.dump_dir = dump_dir
+        self.k = 0
+        self.box = BoxController(self.settings.box_gain, self.settings.rate_exponent)
+        self.scaling = None
+        session.send("run 0 post no")
+        words = session.sync(STATE_EXPRESSION_FIRST)
+        return self._state(words)
+
+    def _state(self, words):
+        v = dict(zip(STATE_FIELDS, (float(w) for w in words)))
+        v["step"] = int(v["step"])
+        v["dump"] = os.path.join(self.dump_dir, f"contacts.{v['step']}.dump")
+        v["atoms"] = os.path.join(self.dump_dir, f"atoms.{v['step']}.dump")
+        return v
+
+    def advance(self, t, state, config, contacts, laws, masses):
+        """Runs one segment from (t, state); returns (new state, plan, mech)."""
+        box_lo = np.array([state["xlo"], state["ylo"], state["zlo"]])
+        box_len = np.array([state["lx"], state["ly"], state["lz"]])
+        plan, mech = plan_segment(t, config, contacts, laws, masses, state["pAvg"],
+                                  self.box, self.settings, float(np.prod(box_len)))
+        mass_file = os.path.join(self.dump_dir, "mass.atomfile")
+        write_atomfile(mass_file, config.ids, plan.scaling * masses)
+        momentum_file = None
+        if self.scaling is not None:
+            momentum_file = os.path.join(self.dump_dir, "momentum.atomfile")
+            # keep the momentum when S grows; never speed a particle up when S
+            # drops (a particle that was heavy would leave at a huge velocity)
+            write_atomfile(momentum_file, config.ids,
+                           np.minimum(1.0, self.scaling / plan.scaling))
+        self.session.send(segment_commands(self.k, plan, t, state["step"], box_lo, box_len,
+                                           mass_file, momentum_file))
+        self.scaling = plan.scaling
+        words = self.session.sync(STATE_EXPRESSION)
+        self.k += 1
+        return self._state(words), plan, mech

@@ -1,0 +1,279 @@
+"""CSV files, figures and summary.md of a sweep (sweep/sweep.py layout)."""
+import csv
+import json
+import math
+import os
+
+import numpy as np
+
+from analysis import plots
+from analysis.timeseries import densification_rate, time_to_density
+from analysis.phases import CONTACT_TYPES
+
+FINAL_COLUMNS = (["percent_ni", "rule", "n_ni", "n_al", "green_density", "rho_final",
+                  "rho_raw_final", "time_final", "t_80", "t_90", "shrinkage_final",
+                  "acn"] + [f"acn_{c}" for c in CONTACT_TYPES] +
+                 ["ncr"] + [f"ncr_{c}" for c in CONTACT_TYPES] +
+                 ["ni_cluster", "ni_rank", "al_cluster", "al_rank", "regime",
+                  "green_ni_cluster", "green_ni_rank", "green_al_cluster", "green_al_rank",
+                  "green_regime", "max_stress_residual", "segments", "steps", "wall",
+                  "reason"])
+
+
+def load_series(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    out = {}
+    for k in rows[0] if rows else []:
+        out[k] = np.array([float(r[k]) if r[k] not in ("", None) else np.nan for r in rows])
+    return out
+
+
+def _last_finite(a):
+    good = np.flatnonzero(np.isfinite(a))
+    return float(a[good[-1]]) if len(good) else float("nan")
+
+
+def regime(ni_rank, al_rank, percent):
+    """Metal matrix / interpenetrating / ceramic matrix from the spanning ranks."""
+    ni = ni_rank >= 3
+    al = al_rank >= 3
+    if percent >= 100:
+        return "Ni only"
+    if percent <= 0:
+        return "Al2O3 only"
+    if ni and al:
+        return "interpenetrating"
+    if ni:
+        return "metal matrix"
+    if al:
+        return "ceramic matrix"
+    return "neither spans"
+
+
+def composition_rows(out, rule):
+    """(final rows, [(percent, series)]) of the finished runs of one rule."""
+    rdir = os.path.join(out, rule)
+    rows, runs = [], []
+    if not os.path.isdir(rdir):
+        return rows, runs
+    for name in sorted(os.listdir(rdir)):
+        done = os.path.join(rdir, name, "done.json")
+        series = os.path.join(rdir, name, "series.csv")
+        if not (os.path.exists(done) and os.path.exists(series)):
+            continue
+        with open(done) as f:
+            d = json.load(f)
+        s = load_series(series)
+        p = float(d.get("percent_ni", float(name[2:])))
+        pack = os.path.join(out, "packings", name + ".json")
+        check = json.load(open(pack))["check"] if os.path.exists(pack) else {}
+        ni_rank = _last_finite(s["ni_rank"])
+        al_rank = _last_finite(s["al_rank"])
+        row = dict(percent_ni=p, rule=rule, n_ni=check.get("n_ni"), n_al=check.get("n_al"),
+                   green_density=s["rho"][0], rho_final=s["rho"][-1],
+                   rho_raw_final=s["rho_raw"][-1], time_final=s["time"][-1],
+                   t_80=time_to_density(s["time"], s["rho"], 0.80),
+                   t_90=time_to_density(s["time"], s["rho"], 0.90),
+                   shrinkage_final=s["shrinkage"][-1], acn=s["acn"][-1], ncr=s["ncr"][-1],
+                   ni_cluster=_last_finite(s["ni_cluster"]), ni_rank=ni_rank,
+                   al_cluster=_last_finite(s["al_cluster"]), al_rank=al_rank,
+                   regime=regime(ni_rank, al_rank, p),
+                   green_ni_cluster=s["ni_cluster"][0], green_ni_rank=s["ni_rank"][0],
+                   green_al_cluster=s["al_cluster"][0], green_al_rank=s["al_rank"][0],
+                   green_regime=regime(s["ni_rank"][0], s["al_rank"][0], p),
+                   max_stress_residual=float(np.nanmax(s["stress_residual"]))
+                   if np.any(np.isfinite(s["stress_residual"])) else float("nan"),
+                   segments=d.get("segments"), steps=d.get("steps"), wall=d.get("wall"),
+                   reason=d.get("reason"))
+        for c in CONTACT_TYPES:
+            row[f"acn_{c}"] = s[f"acn_{c}"][-1]
+            row[f"ncr_{c}"] = s[f"ncr_{c}"][-1]
+        rows.append(row)
+        runs.append((p, s))
+    rows.sort(key=lambda r: -r["percent_ni"])
+    runs.sort(key=lambda ps: -ps[0])
+    return rows, runs
+
+
+def _fmt(x):
+    if isinstance(x, float):
+        if not math.isfinite(x):
+            return ""
+        return f"{x:.6g}"
+    return "" if x is None else x
+
+
+def write_csv(path, rows, columns):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: _fmt(r.get(k)) for k in columns})
+
+
+def write_long_series(path, runs, rule):
+    cols = ["rule", "percent_ni", "time", "rho", "rho_raw", "shrinkage",
+            "densification_rate", "acn"] + [f"acn_{c}" for c in CONTACT_TYPES] + \
+        ["ncr"] + [f"ncr_{c}" for c in CONTACT_TYPES] + \
+        ["ni_cluster", "ni_rank", "al_cluster", "al_rank", "pressure", "stress_residual"]
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(cols)
+        for p, s in runs:
+            rate = densification_rate(s["time"], s["rho"])
+            for k in range(len(s["time"])):
+                vals = []
+                for c in cols:
+                    if c == "rule":
+                        vals.append(rule)
+                    elif c == "percent_ni":
+                        vals.append(f"{p:g}")
+                    elif c == "densification_rate":
+                        vals.append(_fmt(float(rate[k])))
+                    else:
+                        vals.append(_fmt(float(s[c][k])))
+                w.writerow(vals)
+
+
+def _as_arrays(rows):
+    keys = ["percent_ni", "rho_final", "rho_raw_final", "green_density", "ni_cluster",
+            "al_cluster", "ni_rank", "al_rank"]
+    return {k: np.array([float(r[k]) if r[k] is not None else np.nan for r in rows])
+            for k in keys}
+
+
+def inertia_pairs(out, rule, half_rule):
+    """[(percent, series eps, series eps/2)] for the compositions run twice."""
+    pairs = []
+    _, runs = composition_rows(out, rule)
+    _, halves = composition_rows(out, half_rule)
+    full = {p: s for p, s in runs}
+    for p, s2 in halves:
+        if p in full:
+            pairs.append((p, full[p], s2))
+    return pairs
+
+
+def inertia_table(pairs):
+    """Per composition: final density difference and largest |difference|
+    over the run (on the eps/2 time grid, log-time interpolation)."""
+    rows = []
+    for p, s1, s2 in pairs:
+        t = s2["time"][1:]
+        r1 = np.interp(np.log(t), np.log(s1["time"][1:]), s1["rho"][1:])
+        d = r1 - s2["rho"][1:]
+        tend = min(s1["time"][-1], s2["time"][-1])
+        r1e = float(np.interp(np.log(tend), np.log(s1["time"][1:]), s1["rho"][1:]))
+        r2e = float(np.interp(np.log(tend), np.log(s2["time"][1:]), s2["rho"][1:]))
+        rows.append(dict(percent_ni=p, rho_eps=r1e, rho_half_eps=r2e, diff_end=r1e - r2e,
+                         max_abs_diff=float(np.max(np.abs(d[t <= tend]))), t_end=tend,
+                         wall_eps=s1["wall"][-1], wall_half_eps=s2["wall"][-1]))
+    return rows
+
+
+def write_report(opts, wall=None):
+    out = opts.out
+    finals = {}
+    lines = ["# Sweep summary", ""]
+    lines.append(f"Temperature {opts.temperature:.2f} K ({opts.temperature - 273.15:.0f} C); "
+                 f"{opts.particles} particles per composition; r_Ni = {opts.r_ni:g} m, "
+                 f"r_Al2O3 = {opts.r_al:g} m; green density {opts.green_density:g}; "
+                 f"seed {opts.seed}; stop at relative density {opts.rho_stop:g} or "
+                 f"t = {opts.t_end:g} s; integrator {opts.integrator} (eps = dt/t = "
+                 f"{opts.eps:g}).")
+    if wall is not None:
+        lines.append(f"Wall time of this invocation: {wall:.0f} s.")
+    lines.append("")
+    for rule in opts.rules:
+        rows, runs = composition_rows(out, rule)
+        if not rows:
+            continue
+        rdir = os.path.join(out, rule)
+        write_csv(os.path.join(rdir, "final.csv"), rows, FINAL_COLUMNS)
+        write_long_series(os.path.join(rdir, "series.csv"), runs, rule)
+        finals[rule] = _as_arrays(rows)
+        tag = "" if rule == opts.rules[0] else f"_{rule}"
+        asc = sorted(runs, key=lambda ps: ps[0])
+        plots.density_vs_time(asc, os.path.join(out, f"sweep_density_time{tag}.png"),
+                              f"Relative density against time (mixed rule: {rule})",
+                              opts.rho_stop)
+        plots.ncr_vs_density(asc, os.path.join(out, f"sweep_ncr_density{tag}.png"),
+                             f"NCR against density (mixed rule: {rule})")
+        plots.acn_vs_density(asc, os.path.join(out, f"sweep_acn_density{tag}.png"),
+                             f"ACN against density (mixed rule: {rule})")
+        plots.finals_vs_ni(finals[rule], os.path.join(out, f"sweep_final_vs_ni{tag}.png"),
+                           f"Mixed rule: {rule}")
+        lines += [f"## Mixed Ni-Al2O3 rule: {rule}", "",
+                  "| Ni vol.% | N_Ni / N_Al | green | final (lens) | final (raw) | t_end [s] "
+                  "| t_90 [s] | shrinkage | ACN | NCR Ni-Ni / Al-Al / Ni-Al | Ni cluster "
+                  "| Al2O3 cluster | regime | wall [s] |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        for r in rows:
+            ncr = " / ".join(_fmt2(r[f"ncr_{c}"]) for c in CONTACT_TYPES)
+            lines.append(
+                f"| {r['percent_ni']:g} | {r['n_ni']} / {r['n_al']} | {r['green_density']:.3f} "
+                f"| {r['rho_final']:.3f} | {r['rho_raw_final']:.3f} | {r['time_final']:.3g} "
+                f"| {_fmt2(r['t_90'], '.3g')} | {r['shrinkage_final']:.3f} | {r['acn']:.2f} "
+                f"| {ncr} | {_cl(r['ni_cluster'], r['ni_rank'])} "
+                f"| {_cl(r['al_cluster'], r['al_rank'])} | {r['regime']} "
+                f"| {_fmt2(r['wall'], '.0f')} |")
+        lines += ["", "Cluster: fraction of the phase's particles in its largest same-phase "
+                  "cluster; '(spans)' when that cluster is connected to its own periodic "
+                  "images in three independent directions.", ""]
+    if len(finals) >= 2:
+        ref = opts.rules[0]
+        plots.sensitivity(finals, os.path.join(out, "sweep_sensitivity.png"))
+        srows = []
+        for k, p in enumerate(finals[ref]["percent_ni"]):
+            row = {"percent_ni": p}
+            for rule, f in finals.items():
+                idx = list(f["percent_ni"]).index(p) if p in f["percent_ni"] else None
+                row[f"rho_{rule}"] = f["rho_final"][idx] if idx is not None else float("nan")
+            srows.append(row)
+        cols = ["percent_ni"] + [f"rho_{r}" for r in finals]
+        write_csv(os.path.join(out, "sensitivity.csv"), srows, cols)
+        lines += ["## Sensitivity to the mixed-contact rule", "",
+                  "| Ni vol.% | " + " | ".join(finals) + " | " +
+                  " | ".join(f"{r} - {ref}" for r in finals if r != ref) + " |",
+                  "|---|" + "---|" * (2 * len(finals) - 1)]
+        for row in srows:
+            vals = [f"{row[f'rho_{r}']:.3f}" for r in finals]
+            diffs = [f"{row[f'rho_{r}'] - row[f'rho_{ref}']:+.3f}" for r in finals if r != ref]
+            lines.append(f"| {row['percent_ni']:g} | " + " | ".join(vals + diffs) + " |")
+        lines.append("")
+    half = f"{opts.rules[0]}-halfeps"
+    pairs = inertia_pairs(out, opts.rules[0], half)
+    if pairs:
+        plots.inertial_error(pairs, os.path.join(out, "sweep_inertial_error.png"))
+        irows = inertia_table(pairs)
+        write_csv(os.path.join(out, "inertia.csv"), irows,
+                  ["percent_ni", "rho_eps", "rho_half_eps", "diff_end", "max_abs_diff",
+                   "t_end", "wall_eps", "wall_half_eps"])
+        lines += ["## Inertial error (run repeated with half the mass scaling)", "",
+                  "| Ni vol.% | density (eps) | density (eps/2) | difference at end "
+                  "| largest difference | wall eps / eps/2 [s] |", "|---|---|---|---|---|---|"]
+        for r in irows:
+            lines.append(f"| {r['percent_ni']:g} | {r['rho_eps']:.4f} | {r['rho_half_eps']:.4f} "
+                         f"| {r['diff_end']:+.4f} | {r['max_abs_diff']:.4f} "
+                         f"| {r['wall_eps']:.0f} / {r['wall_half_eps']:.0f} |")
+        lines.append("")
+    lines += ["Figures: sweep_density_time.png, sweep_ncr_density.png, sweep_acn_density.png, "
+              "sweep_final_vs_ni.png" + (", sweep_sensitivity.png" if len(finals) >= 2 else "")
+              + (", sweep_inertial_error.png" if pairs else "") + ".", ""]
+    with open(os.path.join(out, "summary.md"), "w") as f:
+        f.write("\n".join(lines))
+
+
+def _fmt2(x, spec=".2f"):
+    try:
+        x = float(x)
+    except (TypeError, ValueError):
+        return ""
+    return format(x, spec) if math.isfinite(x) else "-"
+
+
+def _cl(fraction, rank):
+    if not math.isfinite(fraction):
+        return "-"
+    return f"{fraction:.2f}" + (" (spans)" if rank >= 3 else "")

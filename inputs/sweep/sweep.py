@@ -1,0 +1,165 @@
+"""The composition sweep: green compacts, sintering runs, analysis, report.
+
+Layout of the output directory (results/ for ./sinter run):
+  packings/ni060.data, ni060.json     green compact per composition (shared by
+                                      all mixed-contact rules) and its checks
+  <rule>/ni060/                       one sintering run (sweep/composition.py)
+  <rule>/final.csv, <rule>/series.csv per-composition final values; all series
+  sweep_*.png, summary.md             figures and the summary of the sweep
+  sensitivity.csv                     final densities per rule (2+ rules)
+A composition whose run directory holds a done.json written with the same
+settings is skipped; a stopped one starts again from its green compact.
+"""
+import concurrent.futures
+import json
+import os
+import time
+from dataclasses import dataclass, asdict, field
+
+from .composition import RunSettings, run_composition
+from .integrators import make_integrator
+from .packing import PackingSpec, make_packing, check_packing
+
+STUDY_COMPOSITIONS = (100, 90, 80, 60, 40, 20, 10, 0)   # vol.% Ni, Besler et al. 2016
+
+
+@dataclass
+class SweepOptions:
+    out: str
+    build: str
+    compositions: tuple = STUDY_COMPOSITIONS
+    rules: tuple = ("slow",)
+    particles: int = 1000
+    r_ni: float = 0.5e-6
+    r_al: float = 0.5e-6
+    green_density: float = 0.60
+    seed: int = 1
+    temperature: float = 1673.15
+    t_end: float = 2.0e5
+    rho_stop: float = 0.90
+    ranks: int = 1
+    jobs: int = 1
+    integrator: str = "explicit"
+    eps: float = 2e-3
+    steps_per_segment: int = 50
+    grow_steps: int = 5000
+    relax_steps: int = 10000
+    max_wall: float = None
+    inertia_check: tuple = ()      # compositions repeated with eps/2 (first rule)
+    quiet: bool = False
+
+
+def composition_name(percent):
+    return f"ni{int(round(percent)):03d}"
+
+
+def _say(opts, msg):
+    if not opts.quiet:
+        print(f"[sweep] {msg}", flush=True)
+
+
+def _packing_spec(opts, percent):
+    return PackingSpec(n_particles=opts.particles, phi_ni=percent / 100.0, r_ni=opts.r_ni,
+                       r_al=opts.r_al, phi_green=opts.green_density, seed=opts.seed,
+                       grow_steps=opts.grow_steps, relax_steps=opts.relax_steps)
+
+
+def ensure_packing(opts, percent):
+    """The green compact of one composition (made once, checked, reused)."""
+    pdir = os.path.join(opts.out, "packings")
+    os.makedirs(pdir, exist_ok=True)
+    name = composition_name(percent)
+    data = os.path.join(pdir, name + ".data")
+    meta = os.path.join(pdir, name + ".json")
+    spec = _packing_spec(opts, percent)
+    if os.path.exists(data) and os.path.exists(meta):
+        with open(meta) as f:
+            if json.load(f).get("spec") == asdict(spec):
+                return data
+    t0 = time.time()
+    make_packing(spec, data, opts.build)
+    check = check_packing(data, spec)
+    with open(meta, "w") as f:
+        json.dump({"spec": asdict(spec), "check": check.as_dict(),
+                   "wall": time.time() - t0}, f, indent=1)
+    _say(opts, f"{name}: green compact {check.n_ni} Ni + {check.n_al} Al2O3, "
+               f"density {check.green_density:.4f}, mean overlap "
+               f"{100 * check.mean_overlap:.2f} % of d ({time.time() - t0:.0f} s)")
+    return data
+
+
+def _run_spec(opts, percent, rule, eps):
+    """What a finished run must have been run with to be reused."""
+    return dict(packing=asdict(_packing_spec(opts, percent)), rule=rule,
+                temperature=opts.temperature, t_end=opts.t_end, rho_stop=opts.rho_stop,
+                integrator=opts.integrator, eps=eps,
+                steps_per_segment=opts.steps_per_segment)
+
+
+def run_one(opts, percent, rule, half_eps=False):
+    """One sintering run; half_eps: the inertial-error check (eps/2, in the
+    directory '<rule>-halfeps')."""
+    name = composition_name(percent)
+    eps = opts.eps / 2 if half_eps else opts.eps
+    tag = f"{rule}-halfeps" if half_eps else rule
+    run_dir = os.path.join(opts.out, tag, name)
+    done = os.path.join(run_dir, "done.json")
+    spec = _run_spec(opts, percent, rule, eps)
+    if os.path.exists(done):
+        with open(done) as f:
+            old = json.load(f)
+        if old.get("spec") == spec:
+            _say(opts, f"{tag}/{name}: done before, skipped")
+            return old
+        _say(opts, f"{tag}/{name}: earlier run had other settings, running again")
+    data = ensure_packing(opts, percent)
+    integrator = make_integrator(opts.integrator, eps=eps,
+                                 steps_per_segment=opts.steps_per_segment)
+    settings = RunSettings(temperature=opts.temperature, mixed_rule=rule, t_end=opts.t_end,
+                           rho_stop=opts.rho_stop, ranks=opts.ranks, max_wall=opts.max_wall)
+    _say(opts, f"{tag}/{name}: sintering ({integrator.describe()})")
+    summary = run_composition(run_dir, data, opts.build, settings, integrator,
+                              progress=(lambda m: None) if opts.quiet else
+                              (lambda m: print(f"[sweep] {m}", flush=True)),
+                              label=f"{tag}/{name}",
+                              extra=dict(spec=spec, percent_ni=percent, rule=rule,
+                                         integrator=integrator.describe()))
+    _say(opts, f"{tag}/{name}: {summary['reason']}, density {summary['rho_final']:.4f} "
+               f"at t = {summary['time_final']:.4g} s ({summary['wall']:.0f} s wall)")
+    return summary
+
+
+def run_sweep(opts):
+    """Runs every (rule, composition) not done yet, then writes the report."""
+    os.makedirs(opts.out, exist_ok=True)
+    t0 = time.time()
+    # green compacts first, one at a time (they are shared by all rules)
+    for p in opts.compositions:
+        ensure_packing(opts, p)
+    tasks = [(rule, p, False) for rule in opts.rules for p in opts.compositions]
+    tasks += [(opts.rules[0], p, True) for p in opts.inertia_check]
+    # the slowest runs first, so that parallel jobs end together
+    tasks.sort(key=lambda t: (not t[2], t[1]))
+    failed = []
+
+    def guarded(rule, p, half):
+        try:
+            run_one(opts, p, rule, half)
+        except Exception as e:   # one failed run must not stop the others
+            failed.append((rule, p, half, str(e)))
+            _say(opts, f"{rule}{'-halfeps' if half else ''}/{composition_name(p)} FAILED: "
+                       f"{str(e).splitlines()[0]}")
+
+    if opts.jobs > 1:
+        with concurrent.futures.ThreadPoolExecutor(max_workers=opts.jobs) as pool:
+            list(pool.map(lambda t: guarded(*t), tasks))
+    else:
+        for t in tasks:
+            guarded(*t)
+    from .report import write_report
+    write_report(opts, wall=time.time() - t0)
+    _say(opts, f"sweep finished in {time.time() - t0:.0f} s; results in {opts.out}")
+    if failed:
+        raise RuntimeError(f"{len(failed)} run(s) failed: " + "; ".join(
+            f"{r}{'-halfeps' if h else ''}/{composition_name(p)}" for r, p, h, _ in failed)
+            + " (details in their log.liggghts)")
