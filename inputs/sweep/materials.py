@@ -82,7 +82,8 @@ def parse_material_line(words, temperature):
 def densities_from_file(path):
     """The two densities of materials.in (for the packing, which runs without
     the plugin's properties): {1: rho_Ni, 2: rho_Al2O3}."""
-    text = open(path).read()
+    with open(path) as f:
+        text = f.read()
     out = {}
     for t, name in ((1, "rho_Ni"), (2, "rho_Al")):
         m = re.search(r"^variable\s+%s\s+equal\s+([0-9.eE+-]+)" % name, text, re.M)

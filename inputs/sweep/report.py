@@ -67,7 +67,10 @@ def composition_rows(out, rule):
         s = load_series(series)
         p = float(d.get("percent_ni", float(name[2:])))
         pack = os.path.join(out, "packings", name + ".json")
-        check = json.load(open(pack))["check"] if os.path.exists(pack) else {}
+        check = {}
+        if os.path.exists(pack):
+            with open(pack) as f:
+                check = json.load(f)["check"]
         ni_rank = _last_finite(s["ni_rank"])
         al_rank = _last_finite(s["al_rank"])
         row = dict(percent_ni=p, rule=rule, n_ni=check.get("n_ni"), n_al=check.get("n_al"),

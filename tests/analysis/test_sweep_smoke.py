@@ -1,0 +1,57 @@
+"""A tiny sweep through inputs/run_sweep.py (the ./sinter run interface):
+two compositions, few particles, a short physical time. It must write the
+CSVs, the figures and summary.md, and a second call must skip the finished
+compositions."""
+import csv
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import support
+
+BUILD = support.build_dir()
+
+
+class SmokeSweep(unittest.TestCase):
+    def test_tiny_sweep(self):
+        out = tempfile.mkdtemp(prefix="sinter_sweep_")
+        try:
+            cmd = [sys.executable, os.path.join(support.INPUTS, "run_sweep.py"),
+                   "--build", BUILD, "--out", out, "--particles", "60",
+                   "--compositions", "100,50,0", "--time", "30", "--inertia-check", "50",
+                   "--jobs", "1"]
+            env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
+            r = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                               text=True, timeout=900)
+            self.assertEqual(r.returncode, 0, r.stdout[-4000:])
+            for f in ("summary.md", "inertia.csv", "slow/final.csv", "slow/series.csv",
+                      "sweep_density_time.png", "sweep_ncr_density.png",
+                      "sweep_acn_density.png", "sweep_final_vs_ni.png",
+                      "sweep_inertial_error.png", "slow/ni050/series.csv",
+                      "slow/ni050/done.json", "packings/ni050.data"):
+                self.assertTrue(os.path.exists(os.path.join(out, f)), f)
+            with open(os.path.join(out, "slow", "final.csv")) as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual(sorted(float(r["percent_ni"]) for r in rows), [0, 50, 100])
+            for row in rows:
+                self.assertGreaterEqual(float(row["rho_final"]), float(row["green_density"]) - 0.01)
+                self.assertGreater(float(row["time_final"]), 30.0 - 1e-9)
+            # a stopped run keeps its series: the series has a row per segment
+            with open(os.path.join(out, "slow", "ni050", "series.csv")) as f:
+                self.assertGreater(len(f.readlines()), 10)
+            t0 = time.time()
+            r2 = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                text=True, timeout=300)
+            self.assertEqual(r2.returncode, 0, r2.stdout[-4000:])
+            self.assertEqual(r2.stdout.count("done before, skipped"), 4, r2.stdout)
+            self.assertLess(time.time() - t0, 120)
+        finally:
+            shutil.rmtree(out, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    unittest.main()
