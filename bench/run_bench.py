@@ -379,6 +379,7 @@ def summarize(rows, models, ranks_list):
                     pairs = {r["repeat"]: r[key] for r in base}
                     pr = [r[key] / pairs[r["repeat"]] for r in rs if r["repeat"] in pairs]
                     s[name + "_paired_median"] = median(pr)
+                    s[name + "_paired_below_1"] = "%d/%d" % (sum(p < 1.0 for p in pr), len(pr))
                 else:
                     s[name] = s[name + "_paired_median"] = float("nan")
             s["ratio_loop_min"] = (s["us_per_step_min"] / min(r["us_per_step"] for r in base)
@@ -438,6 +439,11 @@ def format_table(summary, cfg, pstats, scale):
             add("  np=%d: sintering/hertz = %.3f (Loop), %.3f (Pair), %.3f (CPU)  -> goal <= 1.0: %s"
                 % (ranks, s["ratio_loop"], s["ratio_pair"], s["ratio_cpu"],
                    "met" if s["ratio_loop"] <= 1.0 else "NOT met"))
+            add("        paired (run k vs hertz run k): median %.3f (Loop), %.3f (Pair), %.3f (CPU);"
+                " sintering faster in %s (Loop), %s (Pair), %s (CPU) runs"
+                % (s["ratio_loop_paired_median"], s["ratio_pair_paired_median"],
+                   s["ratio_cpu_paired_median"], s["ratio_loop_paired_below_1"],
+                   s["ratio_pair_paired_below_1"], s["ratio_cpu_paired_below_1"]))
             reb = [x for x in summary if x["ranks"] == ranks and x["model"] == "hertz-rebuilt"]
             if reb:
                 r = reb[0]
