@@ -125,8 +125,8 @@ def loop_to(t_end, chunk=50):
             "if \"${tp} < %s\" then \"jump SELF loop\"\n" % (s.fmt(t_end), chunk, s.fmt(t_end * (1 - 1e-9))))
 
 
-def implicit_text(data, temp, t_end, change, tol, out, ni_only=False, dump=None):
-    kw = s.implicit_keywords(tol=tol, maxit=100000, adaptive=True, change=change, floor=0.01,
+def implicit_text(data, temp, t_end, change, tol, out, ni_only=False, dump=None, floor=0.02):
+    kw = s.implicit_keywords(tol=tol, maxit=100000, adaptive=True, change=change, floor=floor,
                              growth=1.5)
     text = head(data, temp, kw, ni_only=ni_only) + """timestep 1e-7
 variable tp equal f_implicit[4]
@@ -188,8 +188,10 @@ def main():
                          "contact doubles (h0^3 / (3 C), C = 9 gamma Delta / (8 R*))")
     ap.add_argument("--scalings", default="1e11,3e10,1e10,3e9",
                     help="mass scalings S to try, largest first; the first with < 1 %% error is S_max")
-    ap.add_argument("--change", type=float, default=0.005,
+    ap.add_argument("--change", type=float, default=0.02,
                     help="implicitMaxOverlapChange of the production runs (the reference uses 1/4)")
+    ap.add_argument("--tolerance", type=float, default=1e-5,
+                    help="implicitTolerance of the production runs (the reference uses 1e-9)")
     ap.add_argument("--explicit-safety", type=float, default=0.2)
     ap.add_argument("--explicit-steps", type=int, default=400, help="steps of the explicit timing runs")
     ap.add_argument("--ranks", default="1,2")
@@ -231,7 +233,7 @@ def main():
     imp = {}
     for n in ranks:
         name = "implicit_np%d" % n
-        text = implicit_text(data, args.temperature, args.t_end, args.change, 1e-8, name + ".txt",
+        text = implicit_text(data, args.temperature, args.t_end, args.change, args.tolerance, name + ".txt",
                              dump=name + ".pos" if n == ranks[0] else None)
         m = timed_run(text, d, name, n, 7200, mpi_args)
         tab = s.read_table(os.path.join(d, name + ".txt"))
@@ -241,8 +243,8 @@ def main():
 
     # 3. implicit reference
     ref_name = "implicit_reference"
-    m = timed_run(implicit_text(data, args.temperature, args.t_end, args.change / 4, 1e-10, ref_name + ".txt",
-                                dump=ref_name + ".pos"), d, ref_name, 1, 7200, mpi_args)
+    m = timed_run(implicit_text(data, args.temperature, args.t_end, args.change / 4, 1e-9, ref_name + ".txt",
+                                dump=ref_name + ".pos", floor=0.005), d, ref_name, 1, 14400, mpi_args)
     ref_tab = s.read_table(os.path.join(d, ref_name + ".txt"))
     prod_tab = imp[ranks[0]][1]
     p_start = read_positions(os.path.join(d, "implicit_np%d.pos.start" % ranks[0]))
@@ -361,11 +363,28 @@ run %d
             n, n_explicit, mi["evaluations"], r_eval, wall_e, mi["wall"], r_wall, me["rss_mb"], mi["rss_mb"]))
         lines.append("      (CPU time ratio %.3g; implicit: %d steps, %.3g s of CPU)" % (r_cpu, mi["steps"], mi["cpu"]))
     res["ratios"] = ratios
+    # The project's own explicit scheme (inputs/sweep/explicit.py): per-particle
+    # mass scaling (dynamic relaxation) with dt = eps t, eps = 2e-3, from
+    # t0 = 0.02 x the median Ni-Ni neck doubling time 8 R* h0^3/(27 gamma Delta).
+    # Its step count follows from that rule alone; its per-step cost is the
+    # explicit one measured above (the driver's per-segment work not counted).
+    ni = (tt[i] == 1) & (tt[j] == 1)
+    rs_ni = rr[i[ni]] * rr[j[ni]] / (rr[i[ni]] + rr[j[ni]])
+    t_double = float(np.median(8.0 * rs_ni * ov[ni] ** 3 / (27.0 * 2.0 * dni)))
+    t0_dr = 0.02 * t_double
+    n_dr = math.log(args.t_end / t0_dr) / 2e-3
+    res["dynamic_relaxation"] = {"t0": t0_dr, "steps": n_dr}
+    lines.append("vs per-particle mass scaling (dynamic relaxation as in inputs/sweep/explicit.py, dt = 2e-3 t "
+                 "from t0 = %.3g s): %.3g steps" % (t0_dr, n_dr))
+    for n in ranks:
+        mi, me = imp[n][0], exp[n]
+        lines.append("      np %d: evaluations DR / implicit = %.3g, wall DR (per-step cost only) / implicit = %.3g"
+                     % (n, n_dr / mi["evaluations"], n_dr * me["per_step_wall"] / mi["wall"]))
     rho = rho_curve(tab, rho0)
     marks = [t for t in (1, 10, 60, 600, 3600) if t <= t_phys[-1]]
     lines.append("relative density (from Rg, rho_0 = %.2f): " % rho0 +
                  ", ".join("t=%gs %.4f" % (t, np.interp(t, t_phys, rho)) for t in marks))
-    lines.append("implicit accuracy vs reference (step bound %g, tol 1e-10): rms displacement error "
+    lines.append("implicit accuracy vs reference (step bound %g, floor 0.005, tol 1e-9): rms displacement error "
                  "%.2f %% of the displacement, relative density %.5f vs %.5f"
                  % (args.change / 4, 100 * res["implicit_accuracy"]["relative_displacement_error"],
                     res["implicit_accuracy"]["rho_production"], res["implicit_accuracy"]["rho_reference"]))

@@ -14,14 +14,14 @@ namespace implicit {
 
 struct ImplicitOptions {
   bool enabled = false;              // implicit on|off
-  double tolerance = 1e-8;           // implicitTolerance: ||r|| <= tol ||b||
+  double tolerance = 1e-6;           // implicitTolerance: ||r|| <= tol ||M v/dt + F||
   double maxIterations = 1000;       // implicitMaxIterations
   double preconditioner = 2;         // implicitPreconditioner 0 none, 1 Jacobi, 2 block Jacobi,
                                      // 3 rank-local incomplete Cholesky
   bool strict = true;                // implicitStrict on: non-convergence is an error
   bool adaptive = false;             // implicitAdaptive on|off
-  double maxOverlapChange = 0.01;    // implicitMaxOverlapChange: |d xi| <= c max(xi, floor)
-  double overlapFloor = 1e-3;        // implicitOverlapFloor: floor = f * 2 R*
+  double maxOverlapChange = 0.02;    // implicitMaxOverlapChange: |d xi| <= c max(xi, floor)
+  double overlapFloor = 0.02;        // implicitOverlapFloor: floor = f * 2 R*
   double maxGrowth = 1.5;            // implicitMaxGrowth: dt_new <= g dt_old
   double minTimestep = 0.0;          // implicitMinTimestep [s], 0 = none
   double maxTimestep = 0.0;          // implicitMaxTimestep [s], 0 = none

@@ -11,6 +11,8 @@
   `unfix implicit` clears it
 - tangentialRotation on: the spin is integrated implicitly too, and the
   angular momentum of a free cluster is conserved
+- a free cluster keeps zero momentum (real masses); a box deformed by
+  fix deform ... remap v carries the particles with it
 """
 
 import numpy as np
@@ -184,6 +186,37 @@ run 40
     results.append(ok)
     print(("  ok   " if ok else "  FAIL ") + "tangentialRotation on: angular momentum drift %.1e <= 1e-8, "
           "kinetic energy %.2e -> %.2e J" % (drift, kes[0], kes[-1]))
+
+    # 8. a periodic box deformed by fix deform (remap v), as the sweep's box
+    #    control does: the implicit velocities follow the box rate (ghost
+    #    copies across the boundary carry the box velocity; the solve
+    #    exchanges only velocity changes, which carry none)
+    xp, rp, tp_, box = s.jammed_periodic(200, seed=5, number_fraction1=1.0, iterations=1000)
+    with open(d + "/def.data", "w") as f:
+        f.write("# deform\n\n%d atoms\n1 atom types\n\n" % len(xp))
+        for ax in "xyz":
+            f.write("0 %s %slo %shi\n" % (s.fmt(box), ax, ax))
+        f.write("\nAtoms\n\n")
+        for k in range(len(xp)):
+            f.write("%d 1 %s 8900 %s %s %s\n" % (k + 1, s.fmt(2 * rp[k]), s.fmt(xp[k, 0]), s.fmt(xp[k, 1]),
+                                                 s.fmt(xp[k, 2])))
+    # (slow diffusion, so that the box motion dominates the sintering motion)
+    deform = BASE[:BASE.index("region")].replace("boundary        f f f", "boundary        p p p") + \
+        "read_data def.data\n" + BASE[BASE.index("neighbor"):BASE.index("create_atoms")].replace(
+            "diffusionParameter peratomtypepair 1 1e-28", "diffusionParameter peratomtypepair 1 1e-32") + \
+        PAIR.format(kw="implicit on implicitTolerance 1e-8") + """timestep 1e-4
+fix def all deform 1 x trate -1e-2 y trate -1e-2 z trate -1e-2 remap v
+dump dv all custom 200 def.txt id x y z vx vy vz
+dump_modify dv sort id
+run 200
+"""
+    s.run(deform, d, "deform", timeout=60)
+    header, a = s.read_dump(d + "/def.txt")[200]
+    grad = [np.polyfit(a[:, header.index(q)], a[:, header.index("v" + q)], 1)[0] for q in "xyz"]
+    ok = all(-0.015 < g < -0.007 for g in grad)
+    results.append(ok)
+    print(("  ok   " if ok else "  FAIL ") + "fix deform trate -1e-2 remap v: velocity gradients %s 1/s"
+          % ", ".join("%.4f" % g for g in grad))
 
     if not all(results):
         s.fail("%d of %d checks failed" % (results.count(False), len(results)))
