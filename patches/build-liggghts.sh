@@ -234,8 +234,9 @@ elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.0f", b - a }'; }
 
 # LIGGGHTS' own header generation (the CMake build reruns it too; doing it
 # here first gives its time separately). `models` writes
-# style_contact_model.whitelist on its first run (a few minutes) and reuses
-# it later; style_contact_model_user.whitelist adds the sintering entry.
+# style_contact_model.whitelist on its first run (seconds with patch 0005,
+# minutes without) and reuses it later; style_contact_model_user.whitelist
+# adds the sintering entry.
 say "Make.sh style + Make.sh models"
 t0="$(seconds)"
 (cd "$TREE/src" && nice sh Make.sh style >/dev/null && nice sh Make.sh models >/dev/null)
