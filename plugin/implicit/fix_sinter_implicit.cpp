@@ -45,7 +45,7 @@ const char* const FixSinterImplicit::kStyle = "sinter/implicit";
 namespace {
 const char* const kCaller = "pair gran model sintering implicit";
 constexpr double kInertiaSphere = 0.4;  // I = 0.4 m r^2, as fix nve/sphere
-constexpr double kStateMagic = 7.0;     // layout version of the restart state
+constexpr double kStateMagic = 8.0;     // layout version of the restart state
 // restart state: magic, time, dt, step, total iterations, solves,
 // non-converged, operator applications, rejections, steps, then
 // ImplicitOptions::toArray()
@@ -357,8 +357,9 @@ void FixSinterImplicit::labelClusters() {
   fail("cluster labelling did not settle");
 }
 
-// Restores each cluster's momentum balance, sum m dv = dt sum f, which the
-// approximate solution misses in the rigid translations (rigid_modes.h).
+// Sets each cluster's momentum: dt sum f (overdamped, the default) or
+// sum m v_old + dt sum f (implicitClusterInertia on), which the approximate
+// solution misses in the rigid translations (rigid_modes.h).
 void FixSinterImplicit::projectClusterMomentum(double dt) {
   const int nlocal = atom->nlocal;
   const int nd = commDof_;
@@ -370,6 +371,7 @@ void FixSinterImplicit::projectClusterMomentum(double dt) {
     for (int a = 0; a < 3; ++a) {
       c.momentum[a] += rmass[i] * solution_[i * nd + a];
       c.force[a] += rhs_[i * nd + a];
+      c.oldMomentum[a] += rmass[i] * atom->v[i][a];
     }
     c.count += 1.0;
   }
@@ -388,7 +390,7 @@ void FixSinterImplicit::projectClusterMomentum(double dt) {
     if (kv.second.count > 1.5) clustersGlobal_ += 1.0;
   double shift[3];
   for (int i = 0; i < nlocal; ++i) {
-    sinter::implicit::correction(global[labels_[i]], dt, shift);
+    sinter::implicit::correction(global[labels_[i]], dt, options_.clusterInertia, shift);
     for (int a = 0; a < 3; ++a) solution_[i * nd + a] += shift[a];
   }
 }

@@ -47,7 +47,7 @@ class FixSinterImplicit : public LAMMPS_NS::Fix {
  public:
   static const char* const kId;     // "implicit"
   static const char* const kStyle;  // "sinter/implicit"
-  enum { kVectorSize = 12, kStateSize = 22 };  // state: doubles in the restart file
+  enum { kVectorSize = 12, kStateSize = 23 };  // state: doubles in the restart file
 
   FixSinterImplicit(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
   ~FixSinterImplicit();

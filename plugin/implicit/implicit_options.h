@@ -26,6 +26,7 @@ struct ImplicitOptions {
   double minTimestep = 0.0;          // implicitMinTimestep [s], 0 = none
   double maxTimestep = 0.0;          // implicitMaxTimestep [s], 0 = none
   double maxDisplacement = 0.25;     // implicitMaxDisplacement: |v| dt <= d * skin
+  bool clusterInertia = false;       // implicitClusterInertia: free clusters keep momentum
 
   // Empty if admissible, else "implicitTolerance must be ..." etc.
   std::string violation() const {
@@ -58,11 +59,11 @@ struct ImplicitOptions {
     return s.str();
   }
 
-  static constexpr int kArraySize = 12;
+  static constexpr int kArraySize = 13;
   std::vector<double> toArray() const {
     return {enabled ? 1.0 : 0.0, tolerance, maxIterations, preconditioner,
             strict ? 1.0 : 0.0, adaptive ? 1.0 : 0.0, maxOverlapChange, overlapFloor,
-            maxGrowth, minTimestep, maxTimestep, maxDisplacement};
+            maxGrowth, minTimestep, maxTimestep, maxDisplacement, clusterInertia ? 1.0 : 0.0};
   }
   static ImplicitOptions fromArray(const double* a) {
     ImplicitOptions o;
@@ -78,6 +79,7 @@ struct ImplicitOptions {
     o.minTimestep = a[9];
     o.maxTimestep = a[10];
     o.maxDisplacement = a[11];
+    o.clusterInertia = a[12] != 0.0;
     return o;
   }
 };

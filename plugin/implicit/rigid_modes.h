@@ -1,5 +1,13 @@
 // Rigid translations of the free clusters of a packing.
 //
+// Overdamped by default: a cluster's mean velocity after a step is its
+// impulse dt sum_c f / sum_c m alone (implicitClusterInertia off), i.e. the
+// inertia of whole clusters, which nothing resists, is dropped. Otherwise a
+// particle or cluster that comes loose keeps its last (quasi-static)
+// velocity for ever and drifts away over the long physical times that the
+// implicit step reaches. implicitClusterInertia on keeps Newton's law for
+// them: sum_c m v_new = sum_c m v_old + dt sum_c f.
+//
 // Every connected cluster of spheres (contacts as edges) has a rigid
 // translation for which A = M/dt + C reduces to M/dt: with real masses an
 // almost singular direction. The conjugate gradient controls the residual,
@@ -62,12 +70,14 @@ class ClusterLabels {
 struct ClusterSums {
   double mass = 0.0;
   double momentum[3] = {0.0, 0.0, 0.0};  // sum m dv
+  double oldMomentum[3] = {0.0, 0.0, 0.0};  // sum m v_old
   double force[3] = {0.0, 0.0, 0.0};     // sum f
   double count = 0.0;
 };
 
-// Flattened as [label, mass, p0, p1, p2, f0, f1, f2, count] per cluster.
-constexpr int kClusterRecord = 9;
+// Flattened as [label, mass, p0, p1, p2, f0, f1, f2, count, q0, q1, q2]
+// per cluster (q: the old momentum).
+constexpr int kClusterRecord = 12;
 
 inline void flatten(const std::map<double, ClusterSums>& m, std::vector<double>& out) {
   out.clear();
@@ -77,6 +87,7 @@ inline void flatten(const std::map<double, ClusterSums>& m, std::vector<double>&
     for (int a = 0; a < 3; ++a) out.push_back(kv.second.momentum[a]);
     for (int a = 0; a < 3; ++a) out.push_back(kv.second.force[a]);
     out.push_back(kv.second.count);
+    for (int a = 0; a < 3; ++a) out.push_back(kv.second.oldMomentum[a]);
   }
 }
 
@@ -87,13 +98,18 @@ inline void accumulate(const std::vector<double>& records, std::map<double, Clus
     for (int a = 0; a < 3; ++a) s.momentum[a] += records[k + 2 + a];
     for (int a = 0; a < 3; ++a) s.force[a] += records[k + 5 + a];
     s.count += records[k + 8];
+    for (int a = 0; a < 3; ++a) s.oldMomentum[a] += records[k + 9 + a];
   }
 }
 
-// The uniform velocity to add to every sphere of a cluster so that its
-// momentum change equals dt times its force.
-inline void correction(const ClusterSums& s, double dt, double out[3]) {
-  for (int a = 0; a < 3; ++a) out[a] = s.mass > 0.0 ? (dt * s.force[a] - s.momentum[a]) / s.mass : 0.0;
+// The uniform velocity change to add to every sphere of a cluster so that
+// its new momentum is dt times its force (plus its old momentum with
+// inertia).
+inline void correction(const ClusterSums& s, double dt, bool inertia, double out[3]) {
+  for (int a = 0; a < 3; ++a) {
+    const double target = dt * s.force[a] - (inertia ? 0.0 : s.oldMomentum[a]);
+    out[a] = s.mass > 0.0 ? (target - s.momentum[a]) / s.mass : 0.0;
+  }
 }
 
 }  // namespace implicit

@@ -54,6 +54,7 @@ inline void registerImplicitSettings(Settings& settings, ImplicitHookState& s) {
   settings.registerDoubleSetting("implicitMinTimestep", o.minTimestep, d.minTimestep);
   settings.registerDoubleSetting("implicitMaxTimestep", o.maxTimestep, d.maxTimestep);
   settings.registerDoubleSetting("implicitMaxDisplacement", o.maxDisplacement, d.maxDisplacement);
+  settings.registerOnOff("implicitClusterInertia", o.clusterInertia, d.clusterInertia);
   // the same setting object as the tangential model's keyword (LIGGGHTS'
   // Settings propagate one value to every registered target)
   settings.registerOnOff("tangentialRotation", s.rotation, false);

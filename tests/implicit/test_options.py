@@ -146,6 +146,21 @@ run 40
     print(("  ok   " if ok else "  FAIL ") + "momentum of a free cluster from rest: |sum m v| = %.1e <= 1e-6 x "
           "sum m|v| = %.1e (rounding of the forces; without the cluster projection O(1))" % (p, scale))
 
+    # 6c. a sphere without contacts that moves: overdamped by default (its
+    #     cluster's momentum is dropped: it stops), Newtonian with
+    #     implicitClusterInertia on (it keeps its velocity)
+    lone = BASE.replace("create_atoms 1 single 0.0 1.68e-6 0.1e-6 units box",
+                        "create_atoms 1 single 0.0 3.0e-6 0.0 units box") + "group lone id 3\n"
+    for inertia, expect_moving in (("off", False), ("on", True)):
+        r = s.run(lone + PAIR.format(kw=kw + " implicitClusterInertia " + inertia) +
+                  "velocity lone set 1e-9 0 0\nvariable v3 equal vx[3]\nrun 3\nprint \"VX3 ${v3}\"\n",
+                  d, "lone_" + inertia, timeout=60)
+        v3 = [float(l.split()[1]) for l in r.log.splitlines() if l.startswith("VX3")][-1]
+        ok = (abs(v3 - 1e-9) < 1e-21) if expect_moving else (abs(v3) < 1e-21)
+        results.append(ok)
+        print(("  ok   " if ok else "  FAIL ") + "lone sphere, implicitClusterInertia %s: vx = %.3g m/s after 3 steps"
+              % (inertia, v3))
+
     # 7. tangentialRotation on: spin is an implicit degree of freedom; the
     #    contact forces and torques then conserve the angular momentum exactly
     #    (moment balance), so L stays constant while the motion is damped.

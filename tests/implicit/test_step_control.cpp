@@ -98,6 +98,7 @@ TEST(Options, RoundTripThroughTheRestartArray) {
   o.minTimestep = 1e-9;
   o.maxTimestep = 10.0;
   o.maxDisplacement = 0.1;
+  o.clusterInertia = true;
   const std::vector<double> a = o.toArray();
   ASSERT_EQ(a.size(), static_cast<std::size_t>(ImplicitOptions::kArraySize));
   const ImplicitOptions b = ImplicitOptions::fromArray(a.data());
@@ -149,7 +150,7 @@ TEST(ClusterSums, RecordsRoundTripAndCorrectMomentum) {
   EXPECT_DOUBLE_EQ(g[3.0].count, 3.0);
   // after the shift, sum m dv = dt sum f: (2 + 4 s) = 0.5 * 4 -> s = 0
   double s[3];
-  sinter::implicit::correction(g[3.0], 0.5, s);
+  sinter::implicit::correction(g[3.0], 0.5, true, s);
   EXPECT_DOUBLE_EQ(g[3.0].momentum[0] + g[3.0].mass * s[0], 0.5 * g[3.0].force[0]);
 }
 
