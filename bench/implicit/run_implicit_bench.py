@@ -188,10 +188,11 @@ def main():
                          "contact doubles (h0^3 / (3 C), C = 9 gamma Delta / (8 R*))")
     ap.add_argument("--scalings", default="1e11,3e10,1e10,3e9",
                     help="mass scalings S to try, largest first; the first with < 1 %% error is S_max")
-    ap.add_argument("--change", type=float, default=0.02,
-                    help="implicitMaxOverlapChange of the production runs (the reference uses 1/4)")
-    ap.add_argument("--tolerance", type=float, default=1e-5,
-                    help="implicitTolerance of the production runs (the reference uses 1e-9)")
+    ap.add_argument("--change", type=float, default=0.05,
+                    help="implicitMaxOverlapChange and implicitOverlapFloor of the production runs "
+                         "(the reference uses a tenth)")
+    ap.add_argument("--tolerance", type=float, default=1e-4,
+                    help="implicitTolerance of the production runs (the reference uses 1e-8)")
     ap.add_argument("--explicit-safety", type=float, default=0.2)
     ap.add_argument("--explicit-steps", type=int, default=400, help="steps of the explicit timing runs")
     ap.add_argument("--ranks", default="1,2")
@@ -234,7 +235,7 @@ def main():
     for n in ranks:
         name = "implicit_np%d" % n
         text = implicit_text(data, args.temperature, args.t_end, args.change, args.tolerance, name + ".txt",
-                             dump=name + ".pos" if n == ranks[0] else None)
+                             dump=name + ".pos" if n == ranks[0] else None, floor=args.change)
         m = timed_run(text, d, name, n, 7200, mpi_args)
         tab = s.read_table(os.path.join(d, name + ".txt"))
         m.update({"steps": int(len(tab)), "evaluations": float(tab[-1, 2]), "t_end": float(tab[-1, 0])})
@@ -243,8 +244,8 @@ def main():
 
     # 3. implicit reference
     ref_name = "implicit_reference"
-    m = timed_run(implicit_text(data, args.temperature, args.t_end, args.change / 4, 1e-9, ref_name + ".txt",
-                                dump=ref_name + ".pos", floor=0.005), d, ref_name, 1, 14400, mpi_args)
+    m = timed_run(implicit_text(data, args.temperature, args.t_end, args.change / 10, 1e-8, ref_name + ".txt",
+                                dump=ref_name + ".pos", floor=args.change / 10), d, ref_name, 1, 14400, mpi_args)
     ref_tab = s.read_table(os.path.join(d, ref_name + ".txt"))
     prod_tab = imp[ranks[0]][1]
     p_start = read_positions(os.path.join(d, "implicit_np%d.pos.start" % ranks[0]))
@@ -275,8 +276,8 @@ def main():
         args.window = h_med ** 3 / (3.0 * c_ni)
         print("calibration window: median Ni-Ni overlap %.3g m, window %.3g s" % (h_med, args.window))
     cal_imp = "cal_implicit"
-    text = implicit_text(cal, args.temperature, args.window, 0.001, 1e-12, cal_imp + ".txt", ni_only=True,
-                         dump=cal_imp + ".pos")
+    text = implicit_text(cal, args.temperature, args.window, 0.001, 1e-10, cal_imp + ".txt", ni_only=True,
+                         dump=cal_imp + ".pos", floor=0.001)
     timed_run(text, d, cal_imp, 1, 3600, mpi_args)
     cal_tab = s.read_table(os.path.join(d, cal_imp + ".txt"))
     t_w = float(cal_tab[-1, 0])
@@ -384,9 +385,9 @@ run %d
     marks = [t for t in (1, 10, 60, 600, 3600) if t <= t_phys[-1]]
     lines.append("relative density (from Rg, rho_0 = %.2f): " % rho0 +
                  ", ".join("t=%gs %.4f" % (t, np.interp(t, t_phys, rho)) for t in marks))
-    lines.append("implicit accuracy vs reference (step bound %g, floor 0.005, tol 1e-9): rms displacement error "
+    lines.append("implicit accuracy vs reference (step bound and floor %g, tol 1e-8): rms displacement error "
                  "%.2f %% of the displacement, relative density %.5f vs %.5f"
-                 % (args.change / 4, 100 * res["implicit_accuracy"]["relative_displacement_error"],
+                 % (args.change / 10, 100 * res["implicit_accuracy"]["relative_displacement_error"],
                     res["implicit_accuracy"]["rho_production"], res["implicit_accuracy"]["rho_reference"]))
     text = "\n".join(lines)
     print("\n" + text)

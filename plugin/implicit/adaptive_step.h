@@ -21,37 +21,67 @@
 namespace sinter {
 namespace implicit {
 
+// What set the step (f_implicit[13]): the overlap change of a contact above
+// the floor, of one below it, the displacement bound, the growth factor, the
+// bounds dt_min / dt_max.
+enum class StepReason { kOverlap = 1, kFloor = 2, kDisplacement = 3, kGrowth = 4, kBound = 5 };
+
 class StepLimiter {
  public:
-  void clear() { limit_ = std::numeric_limits<double>::infinity(); }
+  void clear() {
+    limit_ = std::numeric_limits<double>::infinity();
+    reason_ = StepReason::kGrowth;
+  }
 
   // overlap xi [m] (at the new positions), 2 R* [m], overlap rate [m/s]
   void contact(double overlap, double twoRStar, double rate, const ImplicitOptions& o) {
     const double speed = std::fabs(rate);
     if (!(speed > 0.0)) return;
-    const double ref = std::max(overlap, o.overlapFloor * twoRStar);
+    const double floor = o.overlapFloor * twoRStar;
+    const double ref = std::max(overlap, floor);
     if (!(ref > 0.0)) return;
-    limit_ = std::min(limit_, o.maxOverlapChange * ref / speed);
+    const double dt = o.maxOverlapChange * ref / speed;
+    if (dt < limit_) {
+      limit_ = dt;
+      reason_ = overlap >= floor ? StepReason::kOverlap : StepReason::kFloor;
+    }
   }
 
   // speed |v| [m/s] of one sphere, neighbour skin [m]
   void displacement(double speed, double skin, const ImplicitOptions& o) {
     if (!(speed > 0.0) || !(skin > 0.0)) return;
-    limit_ = std::min(limit_, o.maxDisplacement * skin / speed);
+    const double dt = o.maxDisplacement * skin / speed;
+    if (dt < limit_) {
+      limit_ = dt;
+      reason_ = StepReason::kDisplacement;
+    }
   }
 
   double limit() const { return limit_; }
-  double& limitRef() { return limit_; }
+  StepReason reason() const { return reason_; }
 
  private:
   double limit_ = std::numeric_limits<double>::infinity();
+  StepReason reason_ = StepReason::kGrowth;
 };
 
-// The next step from the (globally reduced) limit and the step just taken.
-inline double nextTimestep(double dtOld, double limit, const ImplicitOptions& o) {
-  double dt = std::min(limit, o.maxGrowth * dtOld);
-  if (o.maxTimestep > 0.0) dt = std::min(dt, o.maxTimestep);
-  if (o.minTimestep > 0.0) dt = std::max(dt, o.minTimestep);
+// The next step from the (globally reduced) limit and the step just taken;
+// `reason` (if given) is updated when the growth factor or a bound decides.
+inline double nextTimestep(double dtOld, double limit, const ImplicitOptions& o,
+                           StepReason* reason = nullptr) {
+  double dt = limit;
+  if (o.maxGrowth * dtOld < dt) {
+    dt = o.maxGrowth * dtOld;
+    if (reason) *reason = StepReason::kGrowth;
+  }
+  if (o.maxTimestep > 0.0 && o.maxTimestep < dt) {
+    dt = o.maxTimestep;
+    if (reason) *reason = StepReason::kBound;
+  }
+  if (o.minTimestep > 0.0 && o.minTimestep > dt) {
+    dt = o.minTimestep;
+    if (reason) *reason = StepReason::kBound;
+  }
   return dt;
 }
 

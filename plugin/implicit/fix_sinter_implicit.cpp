@@ -564,9 +564,17 @@ void FixSinterImplicit::adaptTimestep(double dtUsed) {
   for (int i = 0; i < nlocal; ++i)
     limiter.displacement(std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]),
                          skin, options_);
-  double local = limiter.limit(), global = local;
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MIN, world);
-  const double dtNew = sinter::implicit::nextTimestep(dtUsed, global, options_);
+  // global minimum and the reason of the rank that holds it
+  struct {
+    double value;
+    int rank;
+  } local = {limiter.limit(), comm->me}, global = local;
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  int reason = static_cast<int>(limiter.reason());
+  MPI_Bcast(&reason, 1, MPI_INT, global.rank, world);
+  sinter::implicit::StepReason why = static_cast<sinter::implicit::StepReason>(reason);
+  const double dtNew = sinter::implicit::nextTimestep(dtUsed, global.value, options_, &why);
+  stepReason_ = static_cast<double>(static_cast<int>(why));
   if (!(dtNew > 0.0) || !std::isfinite(dtNew)) {
     std::ostringstream s;
     s << "adaptive time step is " << dtNew << " at step " << update->ntimestep;
@@ -663,6 +671,7 @@ double FixSinterImplicit::compute_vector(int n) {
     case 8: return totalSteps_ + operatorApplications_;
     case 9: return totalRejections_;
     case 11: return clustersGlobal_;
+    case 12: return stepReason_;
   }
   return 0.0;
 }

@@ -47,7 +47,7 @@ class FixSinterImplicit : public LAMMPS_NS::Fix {
  public:
   static const char* const kId;     // "implicit"
   static const char* const kStyle;  // "sinter/implicit"
-  enum { kVectorSize = 12, kStateSize = 23 };  // state: doubles in the restart file
+  enum { kVectorSize = 13, kStateSize = 23 };  // state: doubles in the restart file
 
   FixSinterImplicit(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
   ~FixSinterImplicit();
@@ -118,8 +118,9 @@ class FixSinterImplicit : public LAMMPS_NS::Fix {
   sinter::implicit::ClusterLabels clusters_;
   std::vector<double> labels_;  // cluster label of every sphere (owned, ghost)
   double clustersGlobal_ = 0.0;
+  double stepReason_ = 0.0;  // f_implicit[13], sinter::implicit::StepReason
 
-  // reported through compute_vector (f_implicit[1..12], docs/implicit.md)
+  // reported through compute_vector (f_implicit[1..13], docs/implicit.md)
   int lastIterations_ = 0;
   double lastResidual_ = 0.0;
   double lastDt_ = 0.0;
