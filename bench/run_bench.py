@@ -428,10 +428,13 @@ def format_table(summary, cfg, pstats, scale):
         "least-disturbed runs); paired medians (run k vs hertz run k) are in summary.csv.")
     add("At 2 ranks on a loaded 2-core machine Loop time is dominated by waiting for the "
         "descheduled partner rank (Comm); Pair time is the better model-cost signal there.")
-    add("hertz-cdf = hertz with neigh_modify contact_distance_factor 1.01, the neighbour "
-        "cutoff the sintering model registers: the equal-neighbour-list control.")
-    add("hertz-rebuilt = the same built-in hertz/history code compiled with the plugin's "
-        "flags (-O3, inlined): the equal-compiler control.")
+    run_models = set(s["model"] for s in summary)
+    if "hertz-cdf" in run_models:
+        add("hertz-cdf = hertz with neigh_modify contact_distance_factor 1.01, the neighbour "
+            "cutoff the sintering model registers: the equal-neighbour-list control.")
+    if "hertz-rebuilt" in run_models:
+        add("hertz-rebuilt = the same built-in hertz/history code compiled with the plugin's "
+            "flags (-O3, inlined): the equal-compiler control.")
     for ranks in sorted(set(s["ranks"] for s in summary)):
         sint = [s for s in summary if s["ranks"] == ranks and s["model"] == "sintering"]
         if sint:
