@@ -26,7 +26,7 @@ ROOT = os.path.dirname(HERE)
 
 # Default size: the whole sweep (8 compositions and the inertial-error check
 # of two of them) in about 15 minutes on 2 cores (docs/sweep.md, "Run times").
-DEFAULT_PARTICLES = 2000
+DEFAULT_PARTICLES = 1500
 FULL_PARTICLES = 20000
 RULES = ("slow", "fast", "geometric", "rigid", "explicit")
 
@@ -95,7 +95,7 @@ def parse_args(argv):
     p.add_argument("--integrator", choices=INTEGRATORS, default=DEFAULT_INTEGRATOR,
                    help="time integration (default %(default)s)")
     p.add_argument("--eps", type=float, default=None,
-                   help="explicit integrator: time step / time (default 2e-3; --full: 1e-3)")
+                   help="explicit integrator: time step / time (default 1e-3; --full: 5e-4)")
     p.add_argument("--inertia-check", type=number_list, default=None,
                    help="compositions repeated with half the mass scaling to measure the "
                         "inertial error (default 40,100; 'none' is an empty list: '')")
@@ -117,7 +117,7 @@ def parse_args(argv):
     if a.jobs is None:
         a.jobs = max(1, cores // a.ranks)
     if a.eps is None:
-        a.eps = 1e-3 if a.full else 2e-3
+        a.eps = 5e-4 if a.full else 1e-3
     if a.inertia_check is None:
         a.inertia_check = (40.0, 100.0)
     if a.particles < 20:

@@ -158,6 +158,7 @@ def run_composition(run_dir, data_file, build_dir, settings, integrator, progres
         sig0 = sintering_stress(cfg, con, laws, contact_mechanics(cfg, con, laws), cfg.volume)
         k = 0
         last_print = 0.0
+        history = [values["rho"]]
         while True:
             state, plan, mech = integrator.advance(t, state, cfg, con, laws, masses)
             k += 1
@@ -180,8 +181,16 @@ def run_composition(run_dir, data_file, build_dir, settings, integrator, progres
                        wall=time.time() - wall0)
             series.row(row)
             stop = None
+            history.append(values["rho"])
+            # the pairwise lens correction over-subtracts once many triples of
+            # spheres overlap (sum of sphere volumes well above the box): the
+            # corrected density then falls although the box keeps shrinking
+            falling = values["rho"] < max(history) - 0.003 and values["rho_raw"] > 1.05
             if values["rho"] >= settings.rho_stop:
                 stop = f"reached relative density {settings.rho_stop:g}"
+            elif falling:
+                stop = (f"lens-corrected density past its maximum {max(history):.4f} "
+                        f"(overlaps of three spheres counted twice)")
             elif t >= settings.t_end:
                 stop = f"reached the time limit {settings.t_end:g} s"
             elif sig < 1e-3 * sig0:
@@ -197,7 +206,9 @@ def run_composition(run_dir, data_file, build_dir, settings, integrator, progres
             if stop:
                 reason = stop
                 break
-        summary.update(rho_final=values["rho"], time_final=t, segments=k,
+        from analysis.density import union_relative_density
+        summary.update(rho_final=values["rho"], rho_max=max(history),
+                       rho_union_final=union_relative_density(cfg), time_final=t, segments=k,
                        steps=state["step"], reason=reason, wall=time.time() - wall0,
                        shrinkage_final=row["shrinkage"])
     finally:

@@ -28,24 +28,25 @@ max_i 2 D_i / (S_i m_i) = 2 f / dt (Gershgorin). This is dynamic relaxation
 with per-node fictitious masses. The inertial error is measured by halving eps
 (which halves every S_i and dt): docs/sweep.md gives the numbers.
 
-Free sintering: the box follows the stress. The box strain rate -c (all three
-axes, fix deform trate, remap v so that the velocities are the real ones and
-the periodic images move with the box) is chosen before each segment so that
-the mean (virial) pressure P (< 0 is tension) would vanish at its end:
-    P_end = P + B (c_new - c_base) + K c_new T_seg = 0
-    c_new = (B c_base - g P) / (B + K T_seg),   c_base = c (t_old/t_new)^(2/3)
-with B the viscous bulk response dP/dc of the contacts, K the elastic one
-dP/de of the contacts past the end of sintering, T_seg the segment time and
-g <= 1 a gain; c_base follows a self-similar neck growth (shrinkage ~ t^(1/3)).
-B and K start from their affine (Voigt) bounds, sum eta_n l^2 / (3V) and
-sum k l^2 / (3V); a disordered packing whose particles can slide is softer by
-orders of magnitude, so both are multiplied by a factor m <= 1 that is adapted:
-divided by 1.25 while P keeps its sign, doubled when it changes sign; one
-update changes c by at most |c_base| (once c is non-zero).
-The change of c is also given to the particles as an affine velocity field, so
-that the interior does not have to learn it from the boundary. The residual
-|P| / sigma_s (sigma_s = sum F_s l / (3V), the sintering stress) is written to
-the series as a check.
+Free sintering: the box follows the stress. The box shrinks at the strain
+rate c (all three axes, fix deform trate -c, remap v so that the velocities
+are the real ones and the periodic images move with the box). After each
+segment
+    c <- c (t_old / t_new)^(2/3) exp(-kappa P / sigma_s),
+with P the mean (virial) pressure over the second half of the segment (< 0 is
+tension), sigma_s = sum F_s l / (3V) the sintering stress of the contacts and
+the factor limited to [1/2, 2]: under tension the box shrinks faster, under
+compression slower. kappa (at most 1) is halved whenever P changes sign and
+grows by 1.25 while it keeps it (a sampled controller that over-corrects
+alternates in sign); the first factor follows a self-similar neck growth
+(shrinkage ~ t^(1/3)). The first rate is the affine estimate -P / B,
+B = sum eta_n l^2 / (3V). This multiplicative rule needs no estimate of the
+compact's (viscous or, past c_max, elastic) bulk response, which the affine
+bounds overstate by orders of magnitude in a packing that can slide; the box
+strain of one segment is limited to 0.2 %. The change of c is also given to
+the particles as an affine velocity field, so that the interior does not have
+to learn it from the boundary. The residual |P| / sigma_s is written to the
+series as a check.
 """
 import math
 import os
@@ -58,10 +59,10 @@ from analysis.phases import CONTACT_TYPES
 
 @dataclass
 class ExplicitSettings:
-    eps: float = 2e-3            # dt / t
+    eps: float = 1e-3            # dt / t
     stability: float = 0.5       # f: dt = f * (smallest S_i m_i / D_i)
     steps_per_segment: int = 50  # t grows by about eps * steps per segment
-    box_gain: float = 0.5        # g of the box controller
+    box_gain: float = 1.0        # kappa of the box controller
     rate_exponent: float = 2.0 / 3.0  # feed-forward c ~ t^-exponent
     start_factor: float = 0.02   # t0 = start_factor * (fastest neck doubling time)
     mass_contrast: float = 0.01  # lightest scaled mass / heaviest (see mass_scaling)
@@ -200,39 +201,44 @@ class BoxController:
     """Compaction rate c of the periodic box for zero mean stress (docstring
     of this module)."""
 
-    def __init__(self, gain=0.5, exponent=2.0 / 3.0):
-        self.gain = gain
+    def __init__(self, gain=1.0, exponent=2.0 / 3.0, max_strain=2e-3, max_factor=2.0):
+        self.gain = gain                  # kappa: c *= exp(-kappa P / sigma_s)
         self.exponent = exponent
+        self.max_strain = max_strain      # largest box strain in one segment
+        self.max_factor = max_factor      # largest change of c in one segment
         self.rate = 0.0
-        self.estimate = None
+        self.kappa = gain                 # adapted: halved when P changes sign
         self.last_sign = 0
 
-    def update(self, pressure, viscous_bound, elastic_bound, seg_time, t_old, t_new):
-        """New rate from the pressure P at the end of the last segment.
-        viscous_bound: affine B [Pa s]; elastic_bound: affine K [Pa]."""
+    def update(self, pressure, viscous_bound, elastic_bound, seg_time, t_old, t_new,
+               stress_scale=None):
+        """New rate from the pressure P of the last segment. viscous_bound (affine
+        B [Pa s]) only sets the first rate; stress_scale is the sintering stress
+        sigma_s [Pa] that measures P."""
         if pressure is None or not np.isfinite(pressure):
             return self.rate
         feed = (t_old / t_new) ** self.exponent if t_old > 0 else 1.0
         base = self.rate * feed
-        if not (viscous_bound > 0 or elastic_bound > 0):
-            return base
-        if self.estimate is None:
-            self.estimate = 1.0          # the multiplier m
+        if base <= 0.0:
+            # start (or restart after a standstill) from the affine estimate
+            if viscous_bound > 0 and pressure < 0:
+                base = -pressure / viscous_bound
+            else:
+                self.rate = base
+                return self.rate
+        scale = stress_scale if stress_scale and stress_scale > 0 else abs(pressure)
         sign = int(np.sign(pressure))
-        if sign != 0 and sign == self.last_sign:
-            self.estimate /= 1.25
-        elif sign != 0 and sign == -self.last_sign:
-            self.estimate *= 2.0
-        self.estimate = min(max(self.estimate, 1e-9), 1.0)
-        if sign != 0:
+        if sign != 0 and scale > 0 and abs(pressure) > 0.05 * scale:
+            if sign == -self.last_sign:
+                self.kappa = max(0.02 * self.gain, 0.5 * self.kappa)   # overshoot
+            elif sign == self.last_sign:
+                self.kappa = min(self.gain, 1.25 * self.kappa)
             self.last_sign = sign
-        m = self.estimate
-        B = m * viscous_bound
-        K = m * elastic_bound
-        new = (B * base - self.gain * pressure) / (B + K * seg_time)
-        if base != 0.0:
-            new = max(base - abs(base), min(base + abs(base), new))
-        self.rate = new
+        x = -self.kappa * pressure / scale if scale > 0 else 0.0
+        factor = math.exp(max(-math.log(self.max_factor), min(math.log(self.max_factor), x)))
+        new = base * factor
+        limit = self.max_strain / seg_time
+        self.rate = min(limit, new)
         return self.rate
 
 
@@ -265,7 +271,8 @@ def plan_segment(t, config, contacts, laws, masses, pressure, box, settings, vol
                      settings.mass_contrast)
     B, K = affine_bulk_response(contacts, mech, volume)
     old_rate = box.rate
-    new_rate = box.update(pressure, B, K, seg_time, t, t + seg_time)
+    sigma = sintering_stress(config, contacts, laws, mech, volume)
+    new_rate = box.update(pressure, B, K, seg_time, t, t + seg_time, sigma)
     return SegmentPlan(dt=dt, steps=settings.steps_per_segment, scaling=S,
                        rate=new_rate, rate_change=new_rate - old_rate), mech
 

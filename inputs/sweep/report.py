@@ -11,7 +11,7 @@ from analysis.timeseries import densification_rate, time_to_density
 from analysis.phases import CONTACT_TYPES
 
 FINAL_COLUMNS = (["percent_ni", "rule", "n_ni", "n_al", "green_density", "rho_final",
-                  "rho_raw_final", "time_final", "t_80", "t_90", "shrinkage_final",
+                  "rho_max", "rho_union_final", "rho_raw_final", "time_final", "t_80", "t_90", "shrinkage_final",
                   "acn"] + [f"acn_{c}" for c in CONTACT_TYPES] +
                  ["ncr"] + [f"ncr_{c}" for c in CONTACT_TYPES] +
                  ["ni_cluster", "ni_rank", "al_cluster", "al_rank", "regime",
@@ -75,6 +75,8 @@ def composition_rows(out, rule):
         al_rank = _last_finite(s["al_rank"])
         row = dict(percent_ni=p, rule=rule, n_ni=check.get("n_ni"), n_al=check.get("n_al"),
                    green_density=s["rho"][0], rho_final=s["rho"][-1],
+                   rho_max=float(np.nanmax(s["rho"])),
+                   rho_union_final=d.get("rho_union_final", float("nan")),
                    rho_raw_final=s["rho_raw"][-1], time_final=s["time"][-1],
                    t_80=time_to_density(s["time"], s["rho"], 0.80),
                    t_90=time_to_density(s["time"], s["rho"], 0.90),

@@ -29,7 +29,7 @@ class SweepOptions:
     build: str
     compositions: tuple = STUDY_COMPOSITIONS
     rules: tuple = ("slow",)
-    particles: int = 2000
+    particles: int = 1500
     r_ni: float = 0.5e-6
     r_al: float = 0.5e-6
     green_density: float = 0.60
@@ -40,7 +40,7 @@ class SweepOptions:
     ranks: int = 1
     jobs: int = 1
     integrator: str = "explicit"
-    eps: float = 2e-3
+    eps: float = 1e-3
     steps_per_segment: int = 50
     grow_steps: int = 5000
     relax_steps: int = 10000

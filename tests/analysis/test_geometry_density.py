@@ -8,7 +8,7 @@ import numpy as np
 import support  # noqa: F401  (sets sys.path)
 from analysis.geometry import lens_volume, sphere_volume, law_neck_radius_sq
 from analysis.contacts import find_contacts
-from analysis.density import relative_density, raw_relative_density
+from analysis.density import relative_density, raw_relative_density, union_relative_density
 from analysis.necks import mean_ncr, affine_reference_ncr
 from analysis.coordination import acn, phase_coordination
 from analysis.phases import NI, AL
@@ -84,6 +84,11 @@ class TwoSpheres(unittest.TestCase):
         self.assertEqual(a["NiNi"] + a["AlAl"], 0.0)
         self.assertEqual(phase_coordination(self.cfg, self.con, NI, AL), 1.0)
 
+    def test_union_by_grid_matches_the_lens(self):
+        exact = relative_density(self.cfg, self.con)     # two spheres: exact
+        self.assertAlmostEqual(union_relative_density(self.cfg, spacing=0.05e-6) / exact, 1.0,
+                               delta=0.01)
+
     def test_contact_through_the_periodic_boundary(self):
         cfg = support.configuration([[0.5e-6, 5e-6, 5e-6], [8.6e-6, 5e-6, 5e-6]],
                                     self.r, [NI, NI], 10e-6)
@@ -110,6 +115,18 @@ class SimpleCubic(unittest.TestCase):
         self.assertAlmostEqual(raw_relative_density(self.cfg), v / box, places=12)
         self.assertAlmostEqual(relative_density(self.cfg, self.con), (v - 3 * lens) / box,
                                places=12)
+
+    def test_union_counts_triple_overlaps_once(self):
+        # spacing 1.4: the lenses of a cube's spheres overlap each other, the
+        # pairwise correction then subtracts too much; the union does not
+        cfg = support.simple_cubic(3, 1.4, 1.0)
+        con = find_contacts(cfg)
+        self.assertLess(relative_density(cfg, con), union_relative_density(cfg, spacing=0.05))
+        self.assertLessEqual(union_relative_density(cfg, spacing=0.05), 1.0)
+        full = support.simple_cubic(2, 1.0, 1.0)       # spheres fill the box
+        self.assertEqual(union_relative_density(full, spacing=0.1), 1.0)
+        self.assertAlmostEqual(union_relative_density(self.cfg, spacing=0.02),
+                               relative_density(self.cfg, self.con), delta=0.003)
 
     def test_ncr(self):
         # a^2 = 4 R* xi = 4 * 0.5 * 0.1 = 0.2

@@ -133,18 +133,24 @@ class ExplicitPlanner(unittest.TestCase):
         tstar = 8 * (r / 2) * (0.01 * r) ** 3 / (27 * 2.0 * self.laws.delta[0])
         self.assertAlmostEqual(t0 / (0.02 * tstar), 1.0, places=6)
 
-    def test_box_controller_shrinks_under_tension(self):
+    def test_box_controller(self):
         mech = contact_mechanics(self.cfg, self.con, self.laws)
         B, K = affine_bulk_response(self.con, mech, self.cfg.volume)
         self.assertGreater(B, 0)
-        self.assertEqual(K, 0.0)
-        box = BoxController(gain=0.5)
-        c1 = box.update(-1e6, B, K, 1.0, 1.0, 1.1)
-        self.assertAlmostEqual(c1, 0.5e6 / B)               # tension: the box shrinks
-        c2 = box.update(-1e6, B, K, 1.0, 1.1, 1.2)
-        self.assertGreater(c2, c1)                          # still tension: faster
-        c3 = box.update(+1e6, B, K, 1.0, 1.2, 1.3)
-        self.assertLess(c3, c2)                             # compression: slower
+        self.assertEqual(K, 0.0)                            # no neck past c_max
+        box = BoxController(gain=1.0, exponent=0.0)
+        sigma = 1e6
+        c1 = box.update(-0.5e6, B, K, 1e-12, 1.0, 1.1, sigma)
+        # first rate: the affine estimate, times exp(kappa |P| / sigma)
+        self.assertAlmostEqual(c1 / (0.5e6 / B * math.exp(0.5)), 1.0, places=12)
+        c2 = box.update(-0.5e6, B, K, 1e-12, 1.1, 1.2, sigma)
+        self.assertAlmostEqual(c2 / c1, math.exp(0.5), places=12)   # tension: faster
+        c3 = box.update(+0.5e6, B, K, 1e-12, 1.2, 1.3, sigma)
+        self.assertAlmostEqual(c3 / c2, math.exp(-0.25), places=12)  # sign change: kappa/2
+        c4 = box.update(+10e6, B, K, 1e-12, 1.3, 1.4, sigma)
+        self.assertAlmostEqual(c4 / c3, 0.5, places=12)             # at most a factor 2
+        c5 = box.update(0.0, B, K, 1.0, 1.4, 1.5, sigma)
+        self.assertEqual(c5, min(c4, 2e-3))               # at most 0.2 % strain per segment
 
 
 if __name__ == "__main__":
