@@ -11,6 +11,8 @@
 #   SINTER_LIGGGHTS_TARBALL  use this liggghts_3.8.0+repack1.orig.tar.xz
 #                            instead of fetching it with apt-get source
 #   SINTER_SOURCE_BUILD_JOBS compile jobs (default: all cores)
+#   SINTER_SOURCE_BUILD_NO_MODELS  also build without the models and check
+#                            that `plugin load` adds them (default OFF)
 include(ProcessorCount)
 ProcessorCount(_sinter_cores)
 if(_sinter_cores LESS 1)
@@ -21,6 +23,7 @@ set(SINTER_SOURCE_BUILD_DIR "${CMAKE_CURRENT_BINARY_DIR}/liggghts" CACHE PATH
 set(SINTER_LIGGGHTS_TARBALL "" CACHE FILEPATH
     "Orig tarball for the source build (empty: apt-get source)")
 set(SINTER_SOURCE_BUILD_JOBS ${_sinter_cores} CACHE STRING "Compile jobs of the source build")
+option(SINTER_SOURCE_BUILD_NO_MODELS "Also test a source build without the models (plugin load adds them)" OFF)
 
 set(_sb_script "${PROJECT_SOURCE_DIR}/patches/build-liggghts.sh")
 set(_sb_driver "${CMAKE_CURRENT_SOURCE_DIR}/source_build_test.py")
@@ -73,3 +76,35 @@ add_test(NAME source_build.plugin_load
 set_tests_properties(source_build.plugin_load PROPERTIES
   LABELS long TIMEOUT 900 PROCESSORS 2
   FIXTURES_REQUIRED "sinter_source_tree;sinter_source_abi")
+
+# 5. optional (OFF: it doubles the build time): a build without the models
+#    (--no-models), into which `plugin load` adds them instead of replacing
+if(SINTER_SOURCE_BUILD_NO_MODELS)
+  set(_nm_dir "${SINTER_SOURCE_BUILD_DIR}-no-models")
+  if(SINTER_LIGGGHTS_TARBALL)
+    set(_nm_tarball "${SINTER_LIGGGHTS_TARBALL}")
+  else()
+    # fetched by source_build.build
+    set(_nm_tarball "${SINTER_SOURCE_BUILD_DIR}/download/liggghts_3.8.0+repack1.orig.tar.xz")
+  endif()
+  add_test(NAME source_build.build_no_models
+    COMMAND bash "${_sb_script}" --no-models --build-dir "${_nm_dir}"
+      --jobs ${SINTER_SOURCE_BUILD_JOBS} --tarball "${_nm_tarball}")
+  set_tests_properties(source_build.build_no_models PROPERTIES
+    LABELS long TIMEOUT 2400 PROCESSORS ${SINTER_SOURCE_BUILD_JOBS}
+    FIXTURES_REQUIRED sinter_source_tree FIXTURES_SETUP sinter_source_tree_nm)
+  add_test(NAME source_build.abi_no_models
+    COMMAND ${SINTER_PYTHON} "${_sb_driver}" abi --tree-build "${_nm_dir}/build"
+      --expect-fix-wall-gran ${SINTER_SIZEOF_FIX_WALL_GRAN}
+      --expect-pair-gran-proxy ${SINTER_SIZEOF_PAIR_GRAN_PROXY})
+  set_tests_properties(source_build.abi_no_models PROPERTIES
+    LABELS long TIMEOUT 300
+    FIXTURES_REQUIRED sinter_source_tree_nm FIXTURES_SETUP sinter_source_abi_nm)
+  add_test(NAME source_build.plugin_load_no_models
+    COMMAND ${SINTER_PYTHON} "${_sb_driver}" plugin-load --builtin no
+      --tree-binary "${_nm_dir}/build/liggghts" --plugin "${SINTER_PLUGIN}"
+      --launcher "${SINTER_LAUNCHER}" --np 2 --rtol 1e-12 --workdir "${_sb_work}")
+  set_tests_properties(source_build.plugin_load_no_models PROPERTIES
+    LABELS long TIMEOUT 900 PROCESSORS 2
+    FIXTURES_REQUIRED "sinter_source_tree_nm;sinter_source_abi_nm")
+endif()

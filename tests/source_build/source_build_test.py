@@ -191,49 +191,68 @@ def cmd_compare(args):
 
 
 def cmd_plugin_load(args):
+    """--builtin yes: the binary has the models compiled in, the plugin
+    replaces them; --builtin no (a --no-models build): the plugin adds them.
+    The reference results come from the in-tree models, or from the plugin
+    route (--launcher) if there are none."""
+    builtin = args.builtin == "yes"
+    if not builtin and not args.launcher:
+        fail("--builtin no needs --launcher for the reference results")
     plugin = os.path.abspath(args.plugin)
-    work = os.path.join(args.workdir, "plugin_load")
+    work = os.path.join(args.workdir, "plugin_load" if builtin else "plugin_load_no_models")
     two = open(INPUTS["two_particle"]).read()
     pack = open(INPUTS["packing"]).read()
     load = "plugin load %s\nplugin list\n" % plugin
+    ref_binary = args.tree_binary if builtin else args.launcher
+    ref_name = "in-tree models" if builtin else "plugin route"
     results = {}
 
-    # 1. reference: the in-tree models, no plugin
-    rc, out, err, ref_two = run_liggghts(args.tree_binary, two, work, "ref_two")
+    # 1. reference: the in-tree models without the plugin, or the plugin route
+    rc, out, err, ref_two = run_liggghts(ref_binary, two, work, "ref_two")
     if rc != 0:
-        fail("in-tree reference run failed:\n" + out[-2000:])
+        fail("reference run (%s) failed:\n%s" % (ref_name, out[-2000:]))
 
-    # 2. load the plugin and run: it replaces the built-in sintering styles
+    # 2. load the plugin and run
     rc, out, err, dump = run_liggghts(args.tree_binary, load + two, work, "load_two")
     if rc != 0:
         fail("run with plugin load failed (%d):\n%s\n%s" % (rc, out[-3000:], err[-3000:]))
-    # the model names are built in with the same ids, so only styles are new
-    if not re.search(r"Loaded plugin .*libliggghts_sinter\.so: \d+ granular pair style\(s\), "
-                     r"\d+ granular wall style\(s\)", out):
-        fail("no 'Loaded plugin' report of the styles it added:\n" + out[:3000])
     if "Loaded plugins: 1" not in out:
         fail("plugin list does not show the plugin")
-    if not re.search(r"replaced built-in granular styles.*\n\s*pair_style gran model sintering "
-                     r"tangential sintering\n\s*fix wall/gran model sintering tangential sintering",
-                     out):
-        fail("no warning that the plugin replaced the built-in sintering pair style:\n" + out[:3000])
     collisions = [l for l in err.splitlines() if "Style collision" in l]
-    if len(collisions) != 2:
-        fail("expected 2 'Style collision' lines (pair and wall style) on stderr, got %d:\n%s"
-             % (len(collisions), err[-2000:]))
+    replaced = re.search(r"replaced built-in granular styles.*\n\s*pair_style gran model sintering "
+                         r"tangential sintering\n\s*fix wall/gran model sintering tangential "
+                         r"sintering", out)
+    if builtin:
+        # the model names are built in with the same ids, so only styles are new
+        if not re.search(r"Loaded plugin .*libliggghts_sinter\.so: \d+ granular pair style\(s\), "
+                         r"\d+ granular wall style\(s\)", out):
+            fail("no 'Loaded plugin' report of the styles it added:\n" + out[:3000])
+        if not replaced:
+            fail("no warning that the plugin replaced the built-in sintering styles:\n" + out[:3000])
+        if len(collisions) != 2:
+            fail("expected 2 'Style collision' lines (pair and wall style) on stderr, got %d:\n%s"
+                 % (len(collisions), err[-2000:]))
+    else:
+        if not re.search(r"Loaded plugin .*libliggghts_sinter\.so: normal model\(s\) sintering "
+                         r"\(id 40\), tangential model\(s\) sintering \(id 40\), \d+ granular pair "
+                         r"style\(s\), \d+ granular wall style\(s\)", out):
+            fail("no 'Loaded plugin' report naming the sintering models:\n" + out[:3000])
+        if replaced or collisions:
+            fail("the plugin replaced styles in a binary without the models:\n" + out[:3000])
     r = compare_dumps(ref_two, dump)
-    print("plugin loaded into the in-tree binary vs in-tree models: " + json.dumps(r))
+    print("plugin loaded into the patched binary vs %s: %s" % (ref_name, json.dumps(r)))
     if not r["bit_identical"] and r["max_rel_diff"] > args.rtol:
         fail("results differ by %.3g" % r["max_rel_diff"])
     results["two_particle"] = r
-    added = re.search(r"Loaded plugin [^\n]*", out).group(0)
-    print("  " + added)
-    print("  stderr: %s (x%d)" % (collisions[0].strip(), len(collisions)))
+    print("  " + re.search(r"Loaded plugin [^\n]*", out).group(0))
+    if collisions:
+        print("  stderr: %s (x%d)" % (collisions[0].strip(), len(collisions)))
 
     # 3. the plugin's code is what the factory now uses: its rejection
-    #    creator for 'sintering + tangential history' (a combination the
-    #    in-tree build runs through the generic path) stops the run with the
-    #    plugin's own message, which the binary alone never prints
+    #    creator for 'sintering + tangential history' stops the run with the
+    #    plugin's own message, which the binary alone never prints (with the
+    #    models compiled in it runs that combination through LIGGGHTS'
+    #    generic path; without them it does not know the name)
     other = two.replace("pair_style      gran model sintering tangential sintering",
                         "pair_style      gran model sintering tangential history")
     if other == two:
@@ -241,14 +260,17 @@ def cmd_plugin_load(args):
     rc, out, err, _ = run_liggghts(args.tree_binary, other, work, "other_without")
     if "not provided by the sintering plugin" in out + err:
         fail("the binary alone printed the plugin's message")
-    generic = "not located in any whitelist" in out + err
+    alone = ("uses LIGGGHTS' generic path" if "not located in any whitelist" in out + err else
+             "stops with LIGGGHTS' 'Invalid model specified'" if "Invalid model specified" in out
+             else "does not print it")
+    if not builtin and rc == 0:
+        fail("a binary without the models ran 'model sintering'")
     rc, out, err, _ = run_liggghts(args.tree_binary, load + other, work, "other_with")
     if rc == 0 or "is not provided by the sintering plugin" not in out + err:
         fail("with the plugin loaded, 'tangential history' was not rejected by the plugin:\n"
              + out[-2000:])
     print("  plugin's rejection of 'model sintering tangential history' is active "
-          "(without the plugin the binary %s)" %
-          ("uses LIGGGHTS' generic path" if generic else "does not print it"))
+          "(without the plugin the binary %s)" % alone)
 
     # 4. error paths and a second load
     rc, out, err, _ = run_liggghts(args.tree_binary, "plugin load /nonexistent/libnothing.so\n",
@@ -264,17 +286,17 @@ def cmd_plugin_load(args):
         fail("loading twice misbehaved:\n" + out[-2000:])
     print("  missing file, illegal subcommand and a second load behave")
 
-    # 5. under MPI: every rank loads it; same result as the in-tree models
+    # 5. under MPI: every rank loads it; same result as the reference
     if args.np > 1:
-        rc, out, err, ref = run_liggghts(args.tree_binary, pack, work, "ref_pack", args.np)
+        rc, out, err, ref = run_liggghts(ref_binary, pack, work, "ref_pack", args.np)
         if rc != 0:
-            fail("in-tree packing run failed:\n" + out[-2000:])
+            fail("reference packing run (%s) failed:\n%s" % (ref_name, out[-2000:]))
         rc, out, err, dump = run_liggghts(args.tree_binary, load + pack, work, "load_pack", args.np)
         if rc != 0 or "Loaded plugin" not in out:
             fail("packing with plugin load on %d ranks failed:\n%s\n%s"
                  % (args.np, out[-2000:], err[-2000:]))
         r = compare_dumps(ref, dump)
-        print("packing on %d ranks, plugin loaded vs in-tree models: %s" % (args.np, json.dumps(r)))
+        print("packing on %d ranks, plugin loaded vs %s: %s" % (args.np, ref_name, json.dumps(r)))
         if not r["bit_identical"] and r["max_rel_diff"] > args.rtol:
             fail("results differ by %.3g" % r["max_rel_diff"])
         results["packing_np%d" % args.np] = r
@@ -298,6 +320,9 @@ def main():
     p = sub.add_parser("plugin-load")
     p.add_argument("--tree-binary", required=True)
     p.add_argument("--plugin", required=True)
+    p.add_argument("--builtin", choices=("yes", "no"), default="yes",
+                   help="whether the binary has the sintering models compiled in")
+    p.add_argument("--launcher", help="the plugin route, reference for --builtin no")
     p.add_argument("--np", type=int, default=2)
     p.add_argument("--rtol", type=float, default=1e-12)
     p.add_argument("--workdir", required=True)
