@@ -56,9 +56,13 @@ def ncr_vs_density(runs, path, title=""):
         ax.set_xlabel("relative density")
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("NCR = a / r (smaller radius)")
-    axes[-1].legend(fontsize=7)
+    handles = {}
+    for ax in axes:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(lab, h)
+    fig.legend(list(handles.values()), list(handles.keys()), fontsize=7, loc="center right")
     fig.suptitle(title or "Normalised contact radius against density")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 0.88, 1))
     fig.savefig(path, dpi=130)
     plt.close(fig)
 

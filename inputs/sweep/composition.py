@@ -136,6 +136,8 @@ def run_composition(run_dir, data_file, build_dir, settings, integrator, progres
     session = LiggghtsSession(build_dir, run_dir, ranks=settings.ranks, variables=variables)
     try:
         session.send(f"include {os.path.join(INPUTS, 'sintering.in')}")
+        session.send(integrator.setup_commands())
+        session.send(f"include {os.path.join(INPUTS, 'sintering_output.in')}")
         materials = parse_material_line(session.sync(MATERIAL_EXPRESSION),
                                         settings.temperature)
         laws = ContactLaws.from_materials(materials)

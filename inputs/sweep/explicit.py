@@ -43,7 +43,7 @@ alternates in sign); the first factor follows a self-similar neck growth
 B = sum eta_n l^2 / (3V). This multiplicative rule needs no estimate of the
 compact's (viscous or, past c_max, elastic) bulk response, which the affine
 bounds overstate by orders of magnitude in a packing that can slide; the box
-strain of one segment is limited to 0.2 %. The change of c is also given to
+strain of one segment is limited to 1 %. The change of c is also given to
 the particles as an affine velocity field, so that the interior does not have
 to learn it from the boundary. The residual |P| / sigma_s is written to the
 series as a check.
@@ -201,7 +201,7 @@ class BoxController:
     """Compaction rate c of the periodic box for zero mean stress (docstring
     of this module)."""
 
-    def __init__(self, gain=1.0, exponent=2.0 / 3.0, max_strain=2e-3, max_factor=2.0):
+    def __init__(self, gain=1.0, exponent=2.0 / 3.0, max_strain=1e-2, max_factor=2.0):
         self.gain = gain                  # kappa: c *= exp(-kappa P / sigma_s)
         self.exponent = exponent
         self.max_strain = max_strain      # largest box strain in one segment
@@ -300,10 +300,11 @@ def segment_commands(k, plan, t, step, box_lo, box_len, mass_file, momentum_file
         cmds += [f"variable pS{k}{a} delete" for a in "xyz"] + [f"variable pS{k} delete"]
     # 'set ... mass', not 'set ... density': LIGGGHTS 3.8 checks an unset value
     # when the density comes from a variable and fails at random (set.cpp)
-    cmds += [f"variable mS{k} atomfile {mass_file}",
-             f"set group all mass v_mS{k}",
-             f"variable mS{k} delete",
-             f"timestep {plan.dt:.10e}"]
+    if mass_file:
+        cmds += [f"variable mS{k} atomfile {mass_file}",
+                 f"set group all mass v_mS{k}",
+                 f"variable mS{k} delete"]
+    cmds += [f"timestep {plan.dt:.10e}"]
     if plan.rate_change != 0.0:
         for ax, (v, x) in enumerate((("vx", "x"), ("vy", "y"), ("vz", "z"))):
             lo = box_lo[ax]
@@ -343,8 +344,16 @@ class ExplicitIntegrator:
                 f"with stability margin f = {s.stability:g}, {s.steps_per_segment} steps "
                 f"per segment, box gain {s.box_gain:g}")
 
+    # the law as in the plugin's defaults (the MUSEN law), written out
+    PAIR_STYLE = ("pair_style gran model sintering tangential sintering neckMemory on "
+                  "tangentialRotation off")
+
+    def setup_commands(self):
+        """Pair style and integration, between sintering.in and sintering_output.in."""
+        return [self.PAIR_STYLE, "pair_coeff * *", "fix integ all nve/sphere"]
+
     def start(self, session, dump_dir):
-        """After sintering.in: the initial contacts (step 0) and state."""
+        """After the set-up: the initial contacts (step 0) and state."""
         self.session = session
         self.dump_dir = dump_dir
         self.k = 0
@@ -379,6 +388,50 @@ class ExplicitIntegrator:
         self.session.send(segment_commands(self.k, plan, t, state["step"], box_lo, box_len,
                                            mass_file, momentum_file))
         self.scaling = plan.scaling
+        words = self.session.sync(STATE_EXPRESSION)
+        self.k += 1
+        return self._state(words), plan, mech
+
+
+@dataclass
+class ImplicitSettings(ExplicitSettings):
+    eps: float = 1e-2            # dt / t (no stability limit: accuracy only)
+    tolerance: float = 1e-6      # implicitTolerance
+
+
+class ImplicitIntegrator(ExplicitIntegrator):
+    """The plugin's implicit viscous integrator (docs/implicit.md) in the same
+    segment loop: time step dt = eps t set per segment, the same box control,
+    real masses (no mass scaling: nothing to scale, no inertial error to
+    measure; eps then only sets the time discretisation)."""
+    name = "implicit"
+
+    def describe(self):
+        s = self.settings
+        return (f"implicit (pair_style ... implicit on), dt = {s.eps:g} t, real masses, "
+                f"{s.steps_per_segment} steps per segment, tolerance {s.tolerance:g}")
+
+    def setup_commands(self):
+        return [self.PAIR_STYLE + f" implicit on implicitTolerance {self.settings.tolerance:g} "
+                "implicitStrict on", "pair_coeff * *"]
+
+    def advance(self, t, state, config, contacts, laws, masses):
+        box_lo = np.array([state["xlo"], state["ylo"], state["zlo"]])
+        box_len = np.array([state["lx"], state["ly"], state["lz"]])
+        volume = float(np.prod(box_len))
+        mech = contact_mechanics(config, contacts, laws)
+        dt = self.settings.eps * t
+        seg_time = dt * self.settings.steps_per_segment
+        B, K = affine_bulk_response(contacts, mech, volume)
+        old = self.box.rate
+        sigma = sintering_stress(config, contacts, laws, mech, volume)
+        rate = self.box.update(state["pAvg"], B, K, seg_time, t, t + seg_time, sigma)
+        # no affine velocity kick: the implicit solve sets the velocities from
+        # the forces at every step (real masses carry no momentum to speak of)
+        plan = SegmentPlan(dt=dt, steps=self.settings.steps_per_segment,
+                           scaling=np.ones(config.n), rate=rate, rate_change=0.0)
+        self.session.send(segment_commands(self.k, plan, t, state["step"], box_lo, box_len,
+                                           None, None))
         words = self.session.sync(STATE_EXPRESSION)
         self.k += 1
         return self._state(words), plan, mech

@@ -1,12 +1,16 @@
 """The integrator switch of the sweep.
 
-'explicit' (default for now): fix nve/sphere with logarithmic time steps and
-per-particle mass scaling (sweep/explicit.py). 'implicit': the implicit
-viscous integrator of a later issue; when it lands, it gets a class with the
-same interface (settings, describe(), start(session, dump_dir), advance(...))
-and DEFAULT changes to 'implicit' here, in one place.
+'explicit' (the default for now): fix nve/sphere with logarithmic time steps
+and per-particle mass scaling (sweep/explicit.py, ExplicitIntegrator).
+'implicit': the plugin's implicit viscous integrator (docs/implicit.md) in the
+same segment loop and box control (ImplicitIntegrator); experimental here
+until its issue makes it the default, which is one line: DEFAULT below.
+An integrator has: settings (eps, steps_per_segment, ...), describe(),
+setup_commands() (pair style and integration fix), start(session, dump_dir)
+and advance(t, state, config, contacts, laws, masses).
 """
-from .explicit import ExplicitIntegrator, ExplicitSettings
+from .explicit import (ExplicitIntegrator, ExplicitSettings, ImplicitIntegrator,
+                       ImplicitSettings)
 
 DEFAULT = "explicit"
 
@@ -19,9 +23,7 @@ def make_integrator(name, **options):
     if name == "explicit":
         return ExplicitIntegrator(ExplicitSettings(**options))
     if name == "implicit":
-        raise IntegratorUnavailable(
-            "the implicit viscous integrator is not available yet (a later issue adds "
-            "it to the plugin); use --integrator explicit")
+        return ImplicitIntegrator(ImplicitSettings(**options))
     raise ValueError(f"unknown integrator '{name}' (explicit or implicit)")
 
 

@@ -7,11 +7,12 @@ import os
 import numpy as np
 
 from analysis import plots
-from analysis.timeseries import densification_rate, time_to_density
+from analysis.timeseries import densification_rate, time_to_density, value_at_time
 from analysis.phases import CONTACT_TYPES
 
 FINAL_COLUMNS = (["percent_ni", "rule", "n_ni", "n_al", "green_density", "rho_final",
-                  "rho_max", "rho_union_final", "rho_raw_final", "time_final", "t_80", "t_90", "shrinkage_final",
+                  "rho_max", "rho_union_final", "rho_raw_final", "rho_1e3s", "rho_1e4s",
+                  "rho_1e5s", "time_final", "t_80", "t_90", "shrinkage_final",
                   "acn"] + [f"acn_{c}" for c in CONTACT_TYPES] +
                  ["ncr"] + [f"ncr_{c}" for c in CONTACT_TYPES] +
                  ["ni_cluster", "ni_rank", "al_cluster", "al_rank", "regime",
@@ -77,6 +78,9 @@ def composition_rows(out, rule):
                    green_density=s["rho"][0], rho_final=s["rho"][-1],
                    rho_max=float(np.nanmax(s["rho"])),
                    rho_union_final=d.get("rho_union_final", float("nan")),
+                   rho_1e3s=value_at_time(s["time"][1:], s["rho"][1:], 1e3),
+                   rho_1e4s=value_at_time(s["time"][1:], s["rho"][1:], 1e4),
+                   rho_1e5s=value_at_time(s["time"][1:], s["rho"][1:], 1e5),
                    rho_raw_final=s["rho_raw"][-1], time_final=s["time"][-1],
                    t_80=time_to_density(s["time"], s["rho"], 0.80),
                    t_90=time_to_density(s["time"], s["rho"], 0.90),
@@ -210,20 +214,27 @@ def write_report(opts, wall=None):
         plots.finals_vs_ni(finals[rule], os.path.join(out, f"sweep_final_vs_ni{tag}.png"),
                            f"Mixed rule: {rule}")
         lines += [f"## Mixed Ni-Al2O3 rule: {rule}", "",
-                  "| Ni vol.% | N_Ni / N_Al | green | final (lens) | final (raw) | t_end [s] "
-                  "| t_90 [s] | shrinkage | ACN | NCR Ni-Ni / Al-Al / Ni-Al | Ni cluster "
+                  "| Ni vol.% | N_Ni / N_Al | green | at 1e3 s | at 1e4 s | at 1e5 s "
+                  "| final (lens) | final (union) | final (raw) | t_end [s] | t_80 [s] "
+                  "| shrinkage | ACN | NCR Ni-Ni / Al-Al / Ni-Al | Ni cluster "
                   "| Al2O3 cluster | regime | wall [s] |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in rows:
             ncr = " / ".join(_fmt2(r[f"ncr_{c}"]) for c in CONTACT_TYPES)
             lines.append(
                 f"| {r['percent_ni']:g} | {r['n_ni']} / {r['n_al']} | {r['green_density']:.3f} "
-                f"| {r['rho_final']:.3f} | {r['rho_raw_final']:.3f} | {r['time_final']:.3g} "
-                f"| {_fmt2(r['t_90'], '.3g')} | {r['shrinkage_final']:.3f} | {r['acn']:.2f} "
+                f"| {_fmt2(r['rho_1e3s'], '.3f')} | {_fmt2(r['rho_1e4s'], '.3f')} "
+                f"| {_fmt2(r['rho_1e5s'], '.3f')} "
+                f"| {r['rho_final']:.3f} | {_fmt2(r['rho_union_final'], '.3f')} "
+                f"| {r['rho_raw_final']:.3f} | {r['time_final']:.3g} "
+                f"| {_fmt2(r['t_80'], '.3g')} | {r['shrinkage_final']:.3f} | {r['acn']:.2f} "
                 f"| {ncr} | {_cl(r['ni_cluster'], r['ni_rank'])} "
                 f"| {_cl(r['al_cluster'], r['al_rank'])} | {r['regime']} "
                 f"| {_fmt2(r['wall'], '.0f')} |")
-        lines += ["", "Cluster: fraction of the phase's particles in its largest same-phase "
+        lines += ["", "Densities are lens-corrected (solid volume minus the lens of every "
+                  "overlapping pair, over the box) except 'union' (the volume of the union of "
+                  "the spheres, on a grid) and 'raw' (sum of sphere volumes over the box). "
+                  "Cluster: fraction of the phase's particles in its largest same-phase "
                   "cluster; '(spans)' when that cluster is connected to its own periodic "
                   "images in three independent directions.", ""]
     if len(finals) >= 2:

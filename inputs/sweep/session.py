@@ -55,9 +55,12 @@ class LiggghtsSession:
         self._tail = collections.deque(maxlen=60)
         self._sync_count = 0
         self._echo = echo
+        # errors="replace": LIGGGHTS 3.8 can print garbage bytes after an error
+        # message; a reader thread that died on them would leave sync() waiting
         self.proc = subprocess.Popen(cmd, cwd=workdir, stdin=subprocess.PIPE,
                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                     text=True, bufsize=1, env=env)
+                                     text=True, encoding="utf-8", errors="replace",
+                                     bufsize=1, env=env)
         self._lines = collections.deque()
         self._cond = threading.Condition()
         self._eof = False
@@ -65,17 +68,19 @@ class LiggghtsSession:
         self._reader.start()
 
     def _read(self):
-        for line in self.proc.stdout:
-            line = line.rstrip("\n")
+        try:
+            for line in self.proc.stdout:
+                line = line.rstrip("\n")
+                with self._cond:
+                    self._tail.append(line)
+                    self._lines.append(line)
+                    self._cond.notify_all()
+                if self._echo is not None:
+                    self._echo(line)
+        finally:   # whatever happens here, sync() must not wait for ever
             with self._cond:
-                self._tail.append(line)
-                self._lines.append(line)
+                self._eof = True
                 self._cond.notify_all()
-            if self._echo is not None:
-                self._echo(line)
-        with self._cond:
-            self._eof = True
-            self._cond.notify_all()
 
     def send(self, commands):
         """Write one command or a list of them (no waiting)."""

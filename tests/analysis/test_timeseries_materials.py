@@ -150,7 +150,7 @@ class ExplicitPlanner(unittest.TestCase):
         c4 = box.update(+10e6, B, K, 1e-12, 1.3, 1.4, sigma)
         self.assertAlmostEqual(c4 / c3, 0.5, places=12)             # at most a factor 2
         c5 = box.update(0.0, B, K, 1.0, 1.4, 1.5, sigma)
-        self.assertEqual(c5, min(c4, 2e-3))               # at most 0.2 % strain per segment
+        self.assertEqual(c5, min(c4, 1e-2))               # at most 1 % strain per segment
 
 
 if __name__ == "__main__":
