@@ -94,28 +94,30 @@ def head(data, temp, kw, scale=1.0, ni_only=False):
 
 def timed_run(text, directory, name, np_ranks, timeout, mpi_args):
     """Runs LIGGGHTS; returns wall [s], CPU [s] (all ranks), peak RSS [MB] of
-    the largest rank, from wait4() on the process tree."""
+    the largest rank. Measured by /usr/bin/time, whose child is forked from a
+    small process: a child forked from this (large) Python process would
+    count the copied pages of Python in its peak RSS."""
     infile = os.path.join(directory, name + ".in")
     with open(infile, "w") as f:
         f.write(text)
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                OMPI_MCA_btl_vader_single_copy_mechanism="none")
-    cmd = ["timeout", "-s", "KILL", str(int(timeout))]
+    tfile = os.path.join(directory, name + ".time")
+    cmd = ["timeout", "-s", "KILL", str(int(timeout)), "/usr/bin/time", "-f", "%M %e %U %S", "-o", tfile]
     if np_ranks > 1:
         cmd += ["mpirun", "-np", str(np_ranks)] + mpi_args
     cmd += [s.launcher(), "-in", infile, "-log", os.path.join(directory, name + ".log"), "-echo", "none"]
     t0 = time.time()
     with open(os.path.join(directory, name + ".out"), "w") as out:
-        p = subprocess.Popen(cmd, cwd=directory, env=env, stdout=out, stderr=subprocess.STDOUT)
-        _, status, ru = os.wait4(p.pid, 0)
+        status = subprocess.run(cmd, cwd=directory, env=env, stdout=out, stderr=subprocess.STDOUT).returncode
     wall = time.time() - t0
     if status != 0:
         tail = open(os.path.join(directory, name + ".out"), errors="replace").read().splitlines()[-20:]
         s.fail("%s (np %d) failed with status %d:\n%s" % (name, np_ranks, status, "\n".join(tail)))
-    cpu = ru.ru_utime + ru.ru_stime
-    print("  %-28s np=%d  wall %8.1f s  cpu %8.1f s  peak %6.1f MB" % (name, np_ranks, wall, cpu,
-                                                                       ru.ru_maxrss / 1024.0))
-    return {"wall": wall, "cpu": cpu, "rss_mb": ru.ru_maxrss / 1024.0}
+    rss_kb, _, ut, st = [float(v) for v in open(tfile).read().split()[-4:]]
+    cpu = ut + st
+    print("  %-28s np=%d  wall %8.1f s  cpu %8.1f s  peak %6.1f MB" % (name, np_ranks, wall, cpu, rss_kb / 1024.0))
+    return {"wall": wall, "cpu": cpu, "rss_mb": rss_kb / 1024.0}
 
 
 def loop_to(t_end, chunk=50):
@@ -198,6 +200,9 @@ def main():
     ap.add_argument("--ranks", default="1,2")
     ap.add_argument("--mpi-args", default="--oversubscribe --bind-to none --mca mpi_yield_when_idle 1")
     ap.add_argument("--seed", type=int, default=21)
+    ap.add_argument("--dr-eps", default="2e-3",
+                    help="run the dynamic-relaxation explicit scheme (dr_explicit.py) with these eps "
+                         "('' to skip)")
     args = ap.parse_args()
     os.environ.setdefault("SINTER_LAUNCHER", os.path.join(args.build, "bin", "liggghts-sinter"))
     ranks = [int(x) for x in args.ranks.split(",")]
@@ -389,6 +394,20 @@ run %d
                  "%.2f %% of the displacement, relative density %.5f vs %.5f"
                  % (args.change / 10, 100 * res["implicit_accuracy"]["relative_displacement_error"],
                     res["implicit_accuracy"]["rho_production"], res["implicit_accuracy"]["rho_reference"]))
+    for eps in [float(v) for v in args.dr_eps.split(",") if v]:
+        subprocess.run([sys.executable, os.path.join(HERE, "dr_explicit.py"), "--workdir", d,
+                        "--temperature", str(args.temperature), "--t-end", str(args.t_end), "--eps", str(eps),
+                        "--particles", str(args.particles), "--seed", str(args.seed)], check=True)
+        dr = json.load(open(os.path.join(d, "dr_results.json")))
+        res.setdefault("dynamic_relaxation_runs", []).append(dr)
+        mi = imp[ranks[0]][0]
+        lines.append("dynamic relaxation run, eps %g: %d steps (implicit/DR evaluations %.3g), wall %.0f s "
+                     "(LIGGGHTS %.0f s; implicit np%d %.0f s), CPU %.0f s (implicit %.0f s), rms displacement "
+                     "error %.2f %% (implicit production %.2f %%), rho %.5f (reference %.5f)"
+                     % (eps, dr["steps"], mi["evaluations"] / dr["steps"], dr["wall"], dr["loop_wall"], ranks[0],
+                        mi["wall"], dr["cpu"], mi["cpu"], 100 * dr["rms_displacement_error"],
+                        100 * res["implicit_accuracy"]["relative_displacement_error"], dr["rho_dr"],
+                        dr["rho_reference"]))
     text = "\n".join(lines)
     print("\n" + text)
     with open(os.path.join(d, "results.txt"), "w") as f:
