@@ -14,7 +14,9 @@
      hands a restart state only to the fixes it creates itself).
    It reports integratesParticles() false: the scheme's masses are the ones
    the pair style's explicit stability guard checks (rmass = S_i m_i), as
-   with fix nve/sphere and the sweep driver's mass scaling. */
+   with fix nve/sphere and the sweep driver's mass scaling. Its fix is the
+   guard's StabilityResponder: a contact past the scheme's stable margin
+   raises the masses of its particles instead of stopping the run. */
 #include "fix_insert_stream.h"  // must precede pair_gran.h users (incomplete public header)
 
 #include <cstring>
@@ -97,6 +99,10 @@ class ExplicitSchemeExtension : public SinteringIntegratorExtension {
       fix = findFix(lmp_);
     }
     fix->attach(law);
+  }
+
+  StabilityResponder* stabilityResponder() override {
+    return options_.enabled ? findFix(lmp_) : nullptr;
   }
 
  private:

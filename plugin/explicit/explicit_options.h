@@ -15,7 +15,8 @@ struct ExplicitOptions {
   double stability = 0.5;        // explicitStability: f of the mass scaling
   double segmentSteps = 50;      // explicitSegmentSteps: steps between two mass scalings
   double boxGain = 1.0;          // explicitBoxGain: kappa of the box controller
-  double massContrast = 0.01;    // explicitMassContrast: lightest / heaviest scaled mass
+  double massContrast = 0.0;     // explicitMassContrast: lightest / heaviest scaled mass
+                                 // (0: none; the stability guard acts instead)
   double rateExponent = 2.0 / 3.0;  // explicitRateExponent: feed-forward c ~ t^-exponent
 
   // visits (keyword, member, default) for the registration as pair keywords

@@ -193,6 +193,7 @@ double FixSinterExplicit::currentPressure() {
 }
 
 void FixSinterExplicit::setup(int) {
+  raisedAtRunStart_ = raisedTotal_;
   if (startTime_ < 0.0) return;  // not started: a `run 0` before the schedule is set
   if (!started_) {
     started_ = true;
@@ -365,7 +366,60 @@ void FixSinterExplicit::initial_integrate(int) {
 
 void FixSinterExplicit::final_integrate() {
   if (!started_ || stop_ != kRunning) return;
+  applyRaises();
   halfKick();
+}
+
+// How often the guard acted in this run (a line of the log, not an error:
+// it is part of the scheme).
+void FixSinterExplicit::post_run() {
+  const double raised = raisedTotal_ - raisedAtRunStart_;
+  if (comm->me != 0 || !(raised > 0.0)) return;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "sinter/explicit: the stability guard raised the scaled masses of %.0f "
+                "particles in this run (%.0f since the fix was created)\n",
+                raised, raisedTotal_);
+  if (screen) std::fputs(text, screen);
+  if (logfile) std::fputs(text, logfile);
+}
+
+bool FixSinterExplicit::raiseMasses(int i, int j, double factor) {
+  if (!started_ || stop_ != kRunning) return false;
+  const int nlocal = atom->nlocal;
+  if (static_cast<int>(raise_.size()) < nlocal) raise_.resize(nlocal, 1.0);
+  // a ghost j is raised by its owner, which computes the same contact
+  // (newton off)
+  for (int k : {i, j}) {
+    if (k < 0 || k >= nlocal) continue;
+    if (raise_[k] == 1.0) raised_.push_back(k);
+    raise_[k] = std::max(raise_[k], factor);
+  }
+  return true;
+}
+
+// S_i, rmass and density times the factor; v and omega divided by it (the
+// momentum and the spin's angular momentum stay: I ~ rmass); the ghosts get
+// the new masses for the next force pass.
+void FixSinterExplicit::applyRaises() {
+  double count = static_cast<double>(raised_.size()), all = 0.0;
+  for (int i : raised_) {
+    const double q = raise_[i];
+    scaling_[i] *= q;
+    atom->rmass[i] *= q;
+    atom->density[i] *= q;
+    for (int a = 0; a < 3; ++a) {
+      atom->v[i][a] /= q;
+      atom->omega[i][a] /= q;
+    }
+    raise_[i] = 1.0;
+  }
+  raised_.clear();
+  MPI_Allreduce(&count, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (all > 0.0) {
+    raisedTotal_ += all;
+    comm->forward_comm_fix(this);
+  }
 }
 
 void FixSinterExplicit::halfKick() {
@@ -481,6 +535,7 @@ double FixSinterExplicit::compute_vector(int n) {
     case 11: return rhoLens_;
     case 12: return viscousBound_;
     case 13: return started_ ? 1.0 : 0.0;
+    case 14: return raisedTotal_;
     default: return 0.0;
   }
 }

@@ -21,6 +21,14 @@
    density (fix_modify explicit stopDensity), at an end time (endTime) or when
    sintering has ended (every neck past its cap).
 
+   Between two plans, a contact that the plan did not foresee (a young neck
+   that stiffens faster than predicted, a light particle that meets a slow
+   one) can exceed the stable eta dt / m_eff = 2 f. The pair style's guard
+   then hands it to the fix (a StabilityResponder), which raises the scaled
+   masses of its two particles by the missing factor, keeping their momenta,
+   before the step's second half kick (docs/sweep.md, "The stability
+   guard"). So no mass has to be kept heavy in advance for such contacts.
+
    Like the implicit integrator, the fix is created by the sintering normal
    model (`pair_style gran model sintering ... explicitScheme on`, ID
    `explicit`, style `sinter/explicit`; explicit_extension.cpp); thermo
@@ -43,11 +51,11 @@ class Compute;
 namespace LIGGGHTS {
 namespace Sintering {
 
-class FixSinterExplicit : public LAMMPS_NS::Fix {
+class FixSinterExplicit : public LAMMPS_NS::Fix, public StabilityResponder {
  public:
   static const char* const kId;     // "explicit"
   static const char* const kStyle;  // "sinter/explicit"
-  enum { kVectorSize = 14 };
+  enum { kVectorSize = 15 };
   // f_explicit[10]: why the scheme stopped
   enum Stop { kRunning = 0, kDensity = 1, kEndTime = 2, kSinteringEnded = 3 };
 
@@ -60,6 +68,7 @@ class FixSinterExplicit : public LAMMPS_NS::Fix {
   void initial_integrate(int);
   void final_integrate();
   void end_of_step();
+  void post_run();
   void reset_dt() {}
   double compute_vector(int);
   int modify_param(int, char**);
@@ -75,6 +84,10 @@ class FixSinterExplicit : public LAMMPS_NS::Fix {
   int pack_comm(int, int*, double*, int, int*);
   void unpack_comm(int, int, double*);
 
+  // StabilityResponder: eta dt / m_eff kept at most 2 f (f: explicitStability)
+  double limit() const override { return 2.0 * options_.stability; }
+  bool raiseMasses(int i, int j, double factor) override;
+
   void configure(const sinter::explicit_scheme::ExplicitOptions& options);
   void attach(const SinteringPairLaw& law);
 
@@ -88,6 +101,7 @@ class FixSinterExplicit : public LAMMPS_NS::Fix {
 
  private:
   void halfKick();  // v and omega by dt/2 with the scaled masses
+  void applyRaises();  // the masses the guard asked for in this step's forces
   [[noreturn]] void fail(const std::string& what);
   void planSegment(double pressure);
   int addComputes();
@@ -125,6 +139,13 @@ class FixSinterExplicit : public LAMMPS_NS::Fix {
   double sMin_ = 0.0, sMedian_ = 0.0, sMax_ = 0.0;
   double rhoLens_ = 0.0;
   sinter::explicit_scheme::BoxController box_;
+  // the guard's requests of this step: factor per local atom (1: none) and
+  // the atoms asked for; raisedTotal_: particles raised since the fix was
+  // created (all ranks; f_explicit[15])
+  std::vector<double> raise_;
+  std::vector<int> raised_;
+  double raisedTotal_ = 0.0;
+  double raisedAtRunStart_ = 0.0;
 };
 
 }  // namespace Sintering

@@ -101,11 +101,13 @@ class NormalModel<SINTERING> : public NormalModelBase {
     law.neckOffset = neckOffset_;
     law.frozenOffset = frozenOffset_;
     bool integrated = false;
+    Sintering::StabilityResponder* responder = nullptr;
     for (auto& integrator : integrators_) {
       integrator->connect(law);
       integrated = integrated || integrator->integratesParticles();
+      if (!responder) responder = integrator->stabilityResponder();
     }
-    checks_.connect(integrated);
+    checks_.connect(integrated, responder);
     if (massConservation_ && integrated)
       Sintering::failAll(lmp, "pair gran model sintering: massConservation on is not supported with "
                               "the implicit integrator (its step assumes fixed radii)");

@@ -28,8 +28,12 @@ void SinteringContactChecks::registerSettings(Settings& settings) {
   settings.registerOnOff("tangentialRotation", rotation_, false);
 }
 
-void SinteringContactChecks::connect(bool integrated) {
-  guardActive_ = check_ && !integrated;
+void SinteringContactChecks::connect(bool integrated, StabilityResponder* responder) {
+  // the responder acts even with `stabilityCheck off`: it is part of the
+  // scheme, not a check
+  guardActive_ = (check_ || responder) && !integrated;
+  responder_ = responder;
+  responderLimit_ = responder ? responder->limit() : 2.0;
   reportPending_ = true;
   warned_ = false;
   overlapWarned_ = false;

@@ -14,7 +14,10 @@
 //    plugin/core/sintering_stability.h): a contact whose eta/m_eff exceeds
 //    2/dt is an error (or, with `stabilityCheck warn`, one warning per run)
 //    naming the atoms, the limit and the mass scaling that would be stable.
-//    Off while the implicit integrator moves the particles.
+//    Off while the implicit integrator moves the particles. With an
+//    integrator that responds (the explicit scheme, a StabilityResponder of
+//    sintering_integrator_extension.h) a contact past the responder's limit
+//    is handed to it instead: it raises the masses within the step.
 // Per contact this costs a compare (overlap), two divisions, the tangential
 // velocity and two compares (dashpot); the messages are composed out of line.
 #pragma once
@@ -27,6 +30,7 @@
 #include "update.h"
 
 #include "sintering_contact.h"
+#include "sintering_integrator_extension.h"
 #include "sintering_stability.h"
 
 namespace LIGGGHTS {
@@ -43,8 +47,9 @@ class SinteringContactChecks : protected LAMMPS_NS::Pointers {
   void registerSettings(Settings& settings);
   // At every init: a new run reports its stable step again and may warn
   // again. integrated: an integrator of the pair style (the implicit one)
-  // moves the particles, the guard is off.
-  void connect(bool integrated);
+  // moves the particles, the guard is off. responder: an integrator that
+  // raises masses instead (or null).
+  void connect(bool integrated, StabilityResponder* responder = nullptr);
 
   // storedNeckRadiusSq: the contact's history before this step (0: no neck yet)
   inline void checkOverlap(const SurfacesIntersectData& sidata, double storedNeckRadiusSq) {
@@ -73,7 +78,13 @@ class SinteringContactChecks : protected LAMMPS_NS::Pointers {
     if (r.rate > largest_.rate) remember(sidata, r);
     // The setup pass only measures (the sweep sets masses and step after a
     // `run 0`); the forces of the first step are checked.
-    if (r.rate * update->dt > 2.0 && !update->setupflag) unstable(sidata, r);
+    if (update->setupflag) return;
+    const double rateDt = r.rate * update->dt;
+    if (responder_ && rateDt > responderLimit_ &&
+        responder_->raiseMasses(sidata.i, sidata.is_wall ? -1 : sidata.j,
+                                rateDt / responderLimit_))
+      return;
+    if (check_ && rateDt > 2.0) unstable(sidata, r);
   }
 
   // Pair style, end of a force pass (collective): after the setup pass of a
@@ -113,6 +124,8 @@ class SinteringContactChecks : protected LAMMPS_NS::Pointers {
   bool warnOnly_ = false;   // stabilityWarnOnly
   bool rotation_ = false;   // tangentialRotation
   bool guardActive_ = true;
+  StabilityResponder* responder_ = nullptr;
+  double responderLimit_ = 2.0;
   bool reportPending_ = false;
   bool warned_ = false;
   bool overlapWarned_ = false;  // a grown neck past the radius, once per run

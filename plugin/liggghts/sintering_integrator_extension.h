@@ -34,6 +34,23 @@ struct SinteringPairLaw {
   int frozenOffset = -1;  // offset of the overlap a cold contact is about
 };
 
+// An integrator that can make a contact stable within its step: the explicit
+// guard of the normal model (sintering_contact_checks.h) hands it the
+// contacts whose eta dt / m_eff exceeds limit() instead of stopping the run,
+// and the integrator raises the masses before it uses the forces (the
+// explicit scheme raises the two particles' scaled masses; docs/sweep.md,
+// "The stability guard").
+class StabilityResponder {
+ public:
+  virtual ~StabilityResponder() {}
+  // the largest eta dt / m_eff the integrator keeps (below 2, the limit)
+  virtual double limit() const = 0;
+  // contact of local atom i with atom j (a ghost, or -1 for a wall) needs
+  // m_eff raised by factor (> 1); false: the integrator does not act now
+  // (then the guard proceeds as without it)
+  virtual bool raiseMasses(int i, int j, double factor) = 0;
+};
+
 // One per pair-style normal model (walls have none).
 class SinteringIntegratorExtension {
  public:
@@ -48,6 +65,9 @@ class SinteringIntegratorExtension {
   // After connect(): whether this integrator moves the particles in the coming
   // run (then the explicit stability guard of the normal model is off).
   virtual bool integratesParticles() const { return false; }
+  // After connect(): the integrator's response to an unstable contact, or
+  // none (the guard then stops the run or warns).
+  virtual StabilityResponder* stabilityResponder() { return nullptr; }
 };
 
 typedef std::unique_ptr<SinteringIntegratorExtension> (*SinteringIntegratorFactory)(

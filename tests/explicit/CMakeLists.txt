@@ -2,6 +2,7 @@
 # docs/sweep.md "The explicit scheme in process").
 #   ported_functions (quick): its pure C++ parts against the sweep driver's Python
 #   bad_input (quick): the fix's errors name the bad keyword
+#   stability_guard (quick): no mass floor, the guard raises masses within a step
 #   inprocess_vs_driver (long): a small compact sintered both ways
 add_executable(sinter_explicit_probe explicit_probe.cpp)
 target_link_libraries(sinter_explicit_probe PRIVATE sinter_explicit_core)
@@ -26,5 +27,6 @@ function(sinter_explicit_test name script label timeout)
     LABELS "${label};explicit" TIMEOUT ${timeout} ENVIRONMENT "${_explicit_env}")
 endfunction()
 sinter_explicit_test(bad_input test_bad_input.py quick 180)
+sinter_explicit_test(stability_guard test_stability_guard.py quick 600)
 sinter_explicit_test(inprocess_vs_driver test_inprocess_vs_driver.py long 2400)
 sinter_python_environment()

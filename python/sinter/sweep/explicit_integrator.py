@@ -48,7 +48,9 @@ class ExplicitSettings:
     box_gain: float = 1.0        # kappa of the box controller
     rate_exponent: float = 2.0 / 3.0  # feed-forward c ~ t^-exponent
     start_factor: float = 0.02   # t0 = start_factor * (fastest neck doubling time)
-    mass_contrast: float = 0.01  # lightest scaled mass / heaviest (see mass_scaling)
+    # lightest scaled mass / heaviest (see mass_scaling); the driver keeps this
+    # floor: it has no in-step stability guard (the in-process fix does)
+    mass_contrast: float = 0.01
 
     @property
     def steps_per_run(self):

@@ -49,7 +49,9 @@ class InprocessSettings:
     box_gain: float = 1.0         # kappa of the box controller
     rate_exponent: float = 2.0 / 3.0
     start_factor: float = 0.02    # t0 = start_factor * (fastest neck doubling time)
-    mass_contrast: float = 0.01   # lightest scaled mass / heaviest
+    # lightest scaled mass / heaviest: none, the fix's stability guard raises
+    # the masses of a contact that outgrows the plan (docs/sweep.md)
+    mass_contrast: float = 0.0
     snapshots_per_decade: int = 4  # planned analysis times t = 10^(k / n) s
     steps_per_run: int = NO_PERIODIC_OUTPUT   # nSeg of inputs/sintering_output.in
 
