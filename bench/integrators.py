@@ -28,7 +28,9 @@ The density is the lens-corrected relative density (the sweep's stop measure
 with fixed radii), interpolated in log t at t_end from series.csv.
 Results accumulate in OUT/results.jsonl (one line per run; a case already
 there is not run again unless --fresh); OUT/table.md is the table.
-Extra implicit settings: --implicit-setting KEY=VALUE (fields of
+Extra explicit settings: --explicit-setting KEY=VALUE (fields of
+InprocessSettings or ExplicitSettings, e.g. mass_contrast=1e-4). Extra
+implicit settings: --implicit-setting KEY=VALUE (fields of
 ImplicitSettings), --implicit-keywords "..." (appended to the pair style) and
 --implicit-command "..." (after the set-up), so that a changed implicit
 integrator can be measured with the same script (--tag names the variant).
@@ -83,6 +85,8 @@ def run_case(case):
     options = _integrator_options(opts, opts.eps)
     if case["integrator"] == "implicit":
         options.update({k: _typed(v) for k, v in case.get("implicit_settings", {}).items()})
+    else:
+        options.update({k: _typed(v) for k, v in case.get("explicit_settings", {}).items()})
     integrator = make_integrator(case["integrator"], **options)
     if case["integrator"] == "implicit" and (case.get("implicit_keywords")
                                              or case.get("implicit_commands")):
@@ -346,6 +350,8 @@ def main():
     p.add_argument("--hertz-steps", type=int, default=500)
     p.add_argument("--hertz-repeats", type=int, default=3)
     p.add_argument("--implicit-setting", action="append", default=[], metavar="KEY=VALUE")
+    p.add_argument("--explicit-setting", action="append", default=[], metavar="KEY=VALUE",
+                   help="a field of InprocessSettings or ExplicitSettings for this tag's runs")
     p.add_argument("--implicit-keywords", default="")
     p.add_argument("--implicit-command", action="append", default=[])
     p.add_argument("--tag", default="default", help="name of this variant in results.jsonl")
@@ -358,6 +364,7 @@ def main():
     results = load_results(path)
     build = os.path.abspath(a.build)
     isets = dict(s.split("=", 1) for s in a.implicit_setting)
+    esets = dict(s.split("=", 1) for s in a.explicit_setting)
     if not a.table_only:
         for n in (int(x) for x in a.particles.split(",")):
             for ni in (float(x) for x in a.compositions.split(",")):
@@ -385,6 +392,8 @@ def main():
                     if integ == "implicit" and tag == a.tag:
                         c.update(implicit_settings=isets, implicit_keywords=a.implicit_keywords,
                                  implicit_commands=a.implicit_command)
+                    elif integ and kind == "run" and tag == a.tag:
+                        c.update(explicit_settings=esets)
                     return c
 
                 for ranks in (int(x) for x in a.ranks.split(",")):
