@@ -58,6 +58,11 @@ class ImplicitSettings:
     overlap_floor: float = 0.05      # implicitOverlapFloor
     tolerance: float = 1e-4          # implicitTolerance
     min_step: float = 1e-4           # smallest step / t (fix_modify implicit minTimestep)
+    # implicitMaxIterations: CG iterations per solve. The plugin's default 1000
+    # stopped 90 vol.% Ni at t = 1.6e-4 s (relative residual 0.003 with the
+    # capped Ni necks' stiff elastic modes); 5000 runs it to 2e5 s
+    # (docs/implicit.md, "A tight-bound implicit reference at 90 vol.% Ni")
+    max_iterations: int = 5000
     run_steps: int = 50              # steps per LIGGGHTS run (dumps, averages: nSeg)
     max_runs: int = 2000             # runs per segment at most
 
@@ -87,6 +92,7 @@ class ImplicitIntegrator:
         s = self.settings
         return [pair_style_line(pair_keywords,
                                 f"implicit on implicitTolerance {s.tolerance:g} "
+                                f"implicitMaxIterations {int(s.max_iterations)} "
                                 f"implicitStrict on implicitAdaptive on implicitMaxOverlapChange "
                                 f"{s.overlap_change:g} implicitOverlapFloor {s.overlap_floor:g}"),
                 "pair_coeff * *", "fix_modify implicit clusterForce off"]
