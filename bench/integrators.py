@@ -83,10 +83,7 @@ def run_case(case):
     opts = _sweep_options(case, case["out"])
     data = ensure_packing(opts, case["ni"])
     options = _integrator_options(opts, opts.eps)
-    if case["integrator"] == "implicit":
-        options.update({k: _typed(v) for k, v in case.get("implicit_settings", {}).items()})
-    else:
-        options.update({k: _typed(v) for k, v in case.get("explicit_settings", {}).items()})
+    options.update({k: _typed(v) for k, v in case.get("settings", {}).items()})
     integrator = make_integrator(case["integrator"], **options)
     if case["integrator"] == "implicit" and (case.get("implicit_keywords")
                                              or case.get("implicit_commands")):
@@ -389,11 +386,11 @@ def main():
                              ranks=ranks, rep=rep, t_end=a.time, build=build, out=d,
                              hertz_steps=a.hertz_steps,
                              max_wall=a.max_wall if kind == "run" and tag == a.tag else None)
+                    if integ and kind == "run" and tag == a.tag:
+                        c.update(settings=isets if integ == "implicit" else esets)
                     if integ == "implicit" and tag == a.tag:
-                        c.update(implicit_settings=isets, implicit_keywords=a.implicit_keywords,
+                        c.update(implicit_keywords=a.implicit_keywords,
                                  implicit_commands=a.implicit_command)
-                    elif integ and kind == "run" and tag == a.tag:
-                        c.update(explicit_settings=esets)
                     return c
 
                 for ranks in (int(x) for x in a.ranks.split(",")):

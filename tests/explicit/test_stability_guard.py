@@ -1,5 +1,6 @@
 """The explicit scheme's stability guard (docs/sweep.md, "The stability
-guard"): with no floor on the scaled masses (explicitMassContrast 0), a
+guard"): with no floor on the scaled masses (explicitMassContrast 0, the
+sweep's default), a
 light Ni particle that meets a slow neighbour forms a neck whose eta/m_eff
 outgrows the segment's plan within the segment. Without the guard that
 stopped the run with "beyond the explicit stability limit"; with it the fix
@@ -15,11 +16,7 @@ import re
 import shutil
 
 from sinter import testing
-from sinter.sweep.checkpoint import CheckpointPolicy
-from sinter.sweep.composition import RunSettings, run_composition
-from sinter.sweep.integrator import make_integrator
-from sinter.sweep.model_options import DEFAULT_CAP, ModelOptions
-from sinter.sweep.sweep import SweepOptions, ensure_packing
+from sinter.sweep.sweep import SweepOptions, run_one
 
 PARTICLES = 300
 NI = 90.0
@@ -28,6 +25,7 @@ SCATTER = 0.005
 
 
 def run(base, eps, ranks):
+    """The sweep's own run at its defaults (no mass floor), one case."""
     out = os.path.join(base, f"eps{eps:g}-np{ranks}")
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
@@ -38,16 +36,9 @@ def run(base, eps, ranks):
                         particles=PARTICLES, t_end=T_END, integrator="inprocess", eps=eps,
                         ranks=ranks, checkpoint_segments=0, checkpoint_wall=0, resume=False,
                         quiet=True)
-    data = ensure_packing(opts, NI)
-    integrator = make_integrator("inprocess", eps=eps, mass_contrast=0.0)
-    settings = RunSettings(temperature=opts.temperature, mixed_rule="fast", t_end=T_END,
-                           rho_stop=0.90, model=ModelOptions("fixed", DEFAULT_CAP, 0.0),
-                           ranks=ranks, checkpoint=CheckpointPolicy(0, 0))
-    run_dir = os.path.join(out, "run")
-    summary = run_composition(run_dir, data, opts.build, settings, integrator,
-                              progress=lambda m: None, label="", resume=False)
+    summary = run_one(opts, NI, "fast")
     raised = 0
-    for log in glob.glob(os.path.join(run_dir, "log.liggghts*")):
+    for log in glob.glob(os.path.join(out, "fast", "ni090", "log.liggghts*")):
         with open(log) as f:
             raised += sum(int(m.group(1)) for m in re.finditer(
                 r"stability guard raised the scaled masses of (\d+) particles", f.read()))

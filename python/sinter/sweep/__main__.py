@@ -24,7 +24,7 @@ from ..materials import ROOT
 from .checkpoint import CheckpointPolicy
 from .integrator import NAMES as INTEGRATORS, DEFAULT as DEFAULT_INTEGRATOR
 from .model_options import CAPS, DEFAULT_CAP, DEFAULT_GEOMETRY, DEFAULT_PORE_CLOSURE_RAMP, GEOMETRIES
-from .sweep import SweepOptions, STUDY_COMPOSITIONS, run_sweep
+from .sweep import SweepOptions, STUDY_COMPOSITIONS, default_eps, run_sweep
 
 # Default size: the whole sweep (8 compositions and the inertial-error check
 # of three of them) in about 7 minutes on 2 cores (docs/sweep.md, "Run times").
@@ -158,13 +158,7 @@ def parse_args(argv):
     if a.jobs is None:
         a.jobs = max(1, cores // a.ranks)
     if a.eps is None:
-        # 5e-4: within 0.003 of the eps/4 reference at 40 vol.% Ni on 3000
-        # spheres, where 1e-3 was 0.026 off (bench/integrators.py, docs/sweep.md)
-        # (implicit: eps sets only the segment length, as before)
-        if a.integrator == "implicit":
-            a.eps = 5e-4 if a.full else 1e-3
-        else:
-            a.eps = 2.5e-4 if a.full else 5e-4
+        a.eps = default_eps(a.integrator, a.full)
     if a.inertia_check is None:
         a.inertia_check = (40.0, 90.0, 100.0)
     if a.checkpoint_every < 0 or a.checkpoint_wall < 0:

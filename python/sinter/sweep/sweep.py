@@ -30,6 +30,15 @@ from .model_options import (DEFAULT_CAP, DEFAULT_GEOMETRY, DEFAULT_PORE_CLOSURE_
 STUDY_COMPOSITIONS = (100, 90, 80, 60, 40, 20, 10, 0)   # vol.% Ni, Besler et al. 2016
 
 
+def default_eps(integrator, full=False):
+    """eps by integrator: explicit and inprocess dt = eps t, 5e-4 (within
+    0.003 of the eps/4 reference at 40 vol.% Ni on 3000 spheres, where 1e-3
+    was 0.026 off; bench/integrators.py, docs/sweep.md); implicit: only the
+    segment length / (50 t), 1e-3. --full halves it."""
+    eps = 1e-3 if integrator == "implicit" else 5e-4
+    return eps / 2 if full else eps
+
+
 @dataclass
 class SweepOptions:
     out: str
@@ -50,7 +59,7 @@ class SweepOptions:
     ranks: int = 1
     jobs: int = 1
     integrator: str = DEFAULT_INTEGRATOR
-    eps: float = 5e-4
+    eps: float = default_eps(DEFAULT_INTEGRATOR)
     overlap_change: float = None   # implicit: implicitMaxOverlapChange (None: its default)
     steps_per_segment: int = 50
     grow_steps: int = 5000
