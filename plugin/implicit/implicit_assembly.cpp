@@ -73,6 +73,18 @@ bool ImplicitAssembly::build(PairGran* pair, const SinteringPairLaw& law, int nd
       sinter::implicit::ViscousContact vc = sinter::implicit::viscousContact(
           i, j, j < nlocal, g, c.normalViscosity + dt * k, c.tangentialViscosity, radius[i],
           radius[j]);
+      // the springs and (without rotation) the turn of the normal force with
+      // the line of centres are implicit in the position; the right-hand side
+      // takes their share at v_k (viscous_network.h, StepSolver::prepareRhs).
+      // With rotation the turn stays explicit: its linearised force is not
+      // central, and the spins would take up its moment (angular momentum
+      // not kept, tests/implicit/test_options.py)
+      vc.springN = dt * k;
+      double wk = 0.0;
+      for (int a = 0; a < 3; ++a) wk += (v[i][a] - v[j][a]) * g.n[a];
+      if (ndof == 3)
+        vc.springT = sinter::implicit::geometricStiffness(c.forceAlongN - c.normalViscosity * wk,
+                                                          radius[i] + radius[j] - g.overlap, dt);
       // the neck's resistance to rolling and twisting (viscous_network.h)
       if (ndof == 6)
         sinter::implicit::setNeckRotationResistance(vc, c.neckRadiusSq, radius[i], radius[j]);
@@ -88,8 +100,6 @@ bool ImplicitAssembly::build(PairGran* pair, const SinteringPairLaw& law, int nd
                                            pairLaw.maxOverlapFactor);
         t.xi0 = g.overlap;
         t.eta0 = c.normalViscosity;
-        double wk = 0.0;
-        for (int a = 0; a < 3; ++a) wk += (v[i][a] - v[j][a]) * g.n[a];
         t.wk = wk;
         for (int a = 0; a < 3; ++a) t.vt0[a] = v[i][a] - v[j][a] - wk * g.n[a];
         t.drivingForce = sinter::drivingForce(rStar, pairLaw.surfaceEnergy);

@@ -64,6 +64,13 @@ void StepSolver::prepareRhs(const sinter::implicit::ViscousNetwork& network,
   }
   std::vector<double> av;
   applyOperator(network, ghosts, solution_, av);
+  // the springs' term of the linearisation about v_k (viscous_network.h),
+  // with the ghosts' velocities as the pair style saw them (periodic images
+  // in a deforming box carry its velocity)
+  std::vector<double> vk(static_cast<std::size_t>(nall) * nd, 0.0);
+  for (int i = 0; i < nall; ++i)
+    for (int a = 0; a < 3; ++a) vk[static_cast<std::size_t>(i) * nd + a] = v[i][a];
+  network.subtractSpringTerms(vk.data(), rhs_.data());
   double ref = 0.0;
   for (std::size_t k = 0; k < av.size(); ++k) ref += (av[k] + rhs_[k]) * (av[k] + rhs_[k]);
   globalSum(&ref, 1);

@@ -56,6 +56,13 @@ struct ViscousContact {
   double kTwist = 0.0;  // about n
   double invRi = 0.0;   // 1 / r_i (the spin unknown is r omega)
   double invRj = 0.0;   // 1 / r_j
+  // the part of etaN that is a spring made implicit in the position, dt k
+  // (a neck beyond the end of sintering, a cold contact) [N s/m]
+  double springN = 0.0;
+  // dt F/d: the turn of an attractive normal force F with the line of
+  // centres (length d), implicit in the position (geometricStiffness below)
+  // [N s/m]; it acts on the relative translation across n, without lever arms
+  double springT = 0.0;
 };
 
 // What the assembly keeps of each contact besides its operator block: the
@@ -82,6 +89,23 @@ inline ViscousContact viscousContact(int i, int j, bool jOwned, const ContactGeo
   c.ci = g.leverI / ri;
   c.cj = g.leverJ / rj;
   return c;
+}
+
+// springT of a contact whose normal force on i is F along n (> 0:
+// attractive; the dashpot at v_k included) at centre distance d, for the
+// step dt. The force turns with the line of centres: a relative
+// displacement u of the centres across n changes the force on i by
+// (F/d) u, a stiffness F/d that the forces of the start of the step leave
+// explicit. In the sweep's late stage a sintering neck next to capped ones
+// carries F ~ 1e-6 N at d ~ 1e-6 m against tangential dashpots of ~0.2
+// N s/m: explicit, the step is unstable (period two) beyond dt ~ 2 eta / (F/d),
+// about 1 s, and the overlap bound held the step there (docs/implicit.md,
+// "The scheme"). Implicit as dt F/d, like the springs. A repulsive force
+// (F < 0) gives a negative stiffness; it stays explicit, so that A stays
+// positive definite (explicit, a negative stiffness grows monotonically at
+// its physical rate instead of oscillating).
+inline double geometricStiffness(double force, double distance, double dt) {
+  return force > 0.0 && distance > 0.0 ? dt * force / distance : 0.0;
 }
 
 // The neck of radius a resists a rotation of sphere i relative to sphere j,
@@ -127,10 +151,13 @@ inline void applyContact(const ViscousContact& c, int ndof, const double* pi,
                          const double* pj, double* yi, double* yj) {
   double vt[3];
   const double vn = relativeVelocity(pi, pj, c.n, vt);
+  double across[3];  // the translation part of vt, for springT
+  for (int k = 0; k < 3; ++k) across[k] = vt[k];
   if (ndof == 6) addSpinVelocity(pi + 3, pj + 3, c.n, c.ci, c.cj, vt);
   double ft[3], f[3];
   tangentialDashpot(c.etaT, vt, ft);
   dashpotForce(c.etaN, vn, c.n, ft, f);
+  for (int k = 0; k < 3; ++k) f[k] -= c.springT * across[k];
   for (int k = 0; k < 3; ++k) yi[k] -= f[k];
   if (yj)
     for (int k = 0; k < 3; ++k) yj[k] += f[k];
@@ -184,6 +211,32 @@ class ViscousNetwork {
                    p + static_cast<std::size_t>(c.j) * ndof_,
                    y + static_cast<std::size_t>(c.i) * ndof_,
                    c.jOwned ? y + static_cast<std::size_t>(c.j) * ndof_ : nullptr);
+    }
+  }
+
+  // y -= S p, S the springs' share of the operator (springN n n^T on the
+  // relative translation of each contact), for p the velocities v_k (nTotal
+  // blocks) and y the right-hand side (nOwned blocks). The spring force at
+  // the end of the step, F_k - k dt (v_{k+1}.n) n linearised, is
+  // F_k - dt k (v_k.n) n - dt k (dv.n) n: the operator holds the last term,
+  // this the middle one. Without it the linear step of a stiff spring
+  // (dt k >> eta_n, M/dt) is e_{k+1} = e_k - e_{k-1} in its elongation e, an
+  // undamped oscillation of period six steps (docs/implicit.md, "The
+  // scheme"); with it, e_{k+1} = e_k eta_n / (eta_n + dt k).
+  void subtractSpringTerms(const double* p, double* y) const {
+    for (const ViscousContact& c : contacts_) {
+      if (c.springN == 0.0 && c.springT == 0.0) continue;
+      double across[3];
+      const double w = relativeVelocity(p + static_cast<std::size_t>(c.i) * ndof_,
+                                        p + static_cast<std::size_t>(c.j) * ndof_, c.n, across);
+      double s[3];
+      for (int a = 0; a < 3; ++a) s[a] = c.springN * w * c.n[a] + c.springT * across[a];
+      double* yi = y + static_cast<std::size_t>(c.i) * ndof_;
+      for (int a = 0; a < 3; ++a) yi[a] -= s[a];
+      if (c.jOwned) {
+        double* yj = y + static_cast<std::size_t>(c.j) * ndof_;
+        for (int a = 0; a < 3; ++a) yj[a] += s[a];
+      }
     }
   }
 

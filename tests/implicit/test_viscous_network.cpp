@@ -4,6 +4,7 @@
 // is left), with and without rotation. A must be symmetric, positive
 // semi-definite, blind to rigid motion, and the same whether the spheres
 // live on one rank or on two (owned rows plus ghost copies).
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -301,6 +302,65 @@ TEST(NeckRotation, MomentsAndZeroModesOfOnePair) {
       if (std::fabs(es.eigenvalues()[k]) <= 1e-9 * es.eigenvalues().maxCoeff()) ++zero;
     EXPECT_EQ(zero, withNeck ? 6 : 9) << (withNeck ? "with" : "without") << " the neck term";
   }
+}
+
+// The springs' share of the operator (springN n n^T on the relative
+// translation along n, springT across it) is what subtractSpringTerms takes
+// off the right-hand side at v_k: A p - A_0 p = S p, with A_0 the same
+// network without the springs (etaN without dt k, no springT).
+TEST(SpringTerms, TheSpringShareOfTheOperator) {
+  for (int nd : {3, 6}) {
+    Fixture fx(11);
+    const ViscousNetwork base = fx.network(nd, 0.5);
+    ViscousNetwork full;
+    full.reset(5, 5, nd);
+    for (int k = 0; k < 5; ++k) full.setInertia(k, 0.5 * (1 + k), 0.05);
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (ViscousContact c : base.contacts()) {
+      c.springN = 3.0 * u(gen) * c.etaN;
+      c.etaN += c.springN;
+      c.springT = 2.0 * u(gen) * c.etaT;
+      full.addContact(c);
+    }
+    std::vector<double> p(5 * nd), ya(5 * nd), yb(5 * nd), s(5 * nd, 0.0);
+    for (double& x : p) x = std::uniform_real_distribution<double>(-1, 1)(gen);
+    full.apply(p.data(), ya.data());
+    base.apply(p.data(), yb.data());
+    full.subtractSpringTerms(p.data(), s.data());
+    double scale = 0.0;
+    for (double y : ya) scale = std::max(scale, std::fabs(y));
+    for (int k = 0; k < 5 * nd; ++k)
+      EXPECT_NEAR(ya[k] - yb[k], -s[k], 1e-13 * scale) << "ndof " << nd << " row " << k;
+    // the spring share is a relative-translation term: blind to a rigid translation
+    std::vector<double> t(5 * nd, 0.0), st(5 * nd, 0.0);
+    for (int k = 0; k < 5; ++k)
+      for (int a = 0; a < 3; ++a) t[k * nd + a] = 1.0 + a;
+    full.subtractSpringTerms(t.data(), st.data());
+    for (double x : st) EXPECT_NEAR(x, 0.0, 1e-13 * scale);
+  }
+}
+
+// geometricStiffness is the derivative of a central attractive force F
+// (on i, towards j) with respect to the position of j across the line of
+// centres: moving j by u (u.n = 0) turns the force by (F/d) u, which the
+// operator's term springT / dt u reproduces; a repulsive force gives none.
+TEST(SpringTerms, GeometricStiffnessIsTheTurnOfTheForce) {
+  const Vector3d xi(0.1e-6, -0.2e-6, 0.3e-6), xj(1.9e-6, 0.4e-6, -0.1e-6);
+  const double d = (xj - xi).norm(), force = 2.3e-6, dt = 0.7;
+  const Vector3d n = (xj - xi) / d;
+  const Vector3d u = 1e-6 * d * n.cross(Vector3d(0.3, 1.0, -0.2)).normalized();
+  auto forceOnI = [&](const Vector3d& xjMoved) {
+    return Vector3d(force * (xjMoved - xi).normalized());
+  };
+  const Vector3d change = forceOnI(xj + u) - forceOnI(xj - u);  // central difference, 2u
+  const double springT = sinter::implicit::geometricStiffness(force, d, dt);
+  EXPECT_NEAR(springT, dt * force / d, 1e-15 * dt * force / d);
+  // the operator's force on i for v_j = u/dt (v_i = 0): -springT (v_i - v_j)_across = springT u/dt
+  const Vector3d operatorForce = springT / dt * (2.0 * u);
+  EXPECT_LE((change - operatorForce).norm(), 1e-9 * operatorForce.norm());
+  EXPECT_EQ(sinter::implicit::geometricStiffness(-force, d, dt), 0.0);
+  EXPECT_EQ(sinter::implicit::geometricStiffness(force, 0.0, dt), 0.0);
 }
 
 }  // namespace
