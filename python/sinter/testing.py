@@ -403,6 +403,16 @@ def report(test_name, checks):
     c.finish()
 
 
+def run_named_case(cases, title, usage):
+    """The script's one argument names the case: cases[name](checks), then
+    finish(); any other argument prints usage and fails."""
+    if len(sys.argv) != 2 or sys.argv[1] not in cases:
+        fail_now(usage)
+    checks = Checks("%s: %s" % (title, sys.argv[1]))
+    cases[sys.argv[1]](checks)
+    checks.finish()
+
+
 def fail_now(message):
     print("FAIL: " + message)
     sys.stdout.flush()

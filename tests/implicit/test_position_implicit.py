@@ -32,8 +32,6 @@ usage: test_position_implicit.py capped_spring|loaded_chain
     test_position_implicit.py capped_spring
 """
 
-import sys
-
 import numpy as np
 
 from sinter import law, testing
@@ -52,36 +50,53 @@ M_EFF = 0.5 * law.sphere_mass(R, DENSITY)
 XI_MAX = CMAX * 2 * R_STAR
 H0 = 1.2 * XI_MAX
 
-BOX = """region          box block -2e-6 4e-6 -2e-6 2e-6 -2e-6 2e-6 units box
-create_box      1 box
-"""
-CAPPED = """{properties}
+# two spheres of radius R, the second at (x2, y2, 0); every step prints the
+# columns `record` (LIGGGHTS variables defined in `variables`) into out.txt
+TWO_SPHERES = """{box}{properties}
 pair_style gran model sintering tangential sintering {keywords}
 pair_coeff * *
 create_atoms 1 single 0 0 0 units box
-create_atoms 1 single {x2} 0 0 units box
+create_atoms 1 single {x2} {y2} 0 units box
 set atom * diameter {d} density {rho}
-variable h equal {d}-sqrt((x[2]-x[1])^2+(y[2]-y[1])^2+(z[2]-z[1])^2)
+{variables}
 timestep {dt}
-fix out all print 1 "$(step) ${{h}}" file h.txt screen no title "# step h"
+fix out all print 1 "$(step) {record}" file out.txt screen no title "# step {record}"
 run {steps}
 """
 
 
-def capped_input():
+def two_sphere_input(boundary, box, properties, keywords, x2, y2, variables, record, dt, steps):
     def pair(name, value):
         return "fix p%s all property/global %s peratomtypepair 1 %s" % (name, name, testing.fmt(value))
 
-    props = [pair("surfaceEnergy", GAMMA), pair("tangentialViscosity", 0.01),
-             pair("maxOverlapFactor", CMAX), pair("diffusionParameter", DELTA),
-             "fix pE all property/global youngsModulus peratomtype %s" % testing.fmt(E),
-             "fix pNu all property/global poissonsRatio peratomtype %s" % testing.fmt(NU)]
-    keywords = ("capLaw elastic directDiffusion on "
+    lines = [pair(name, value) for name, value in properties]
+    lines += ["fix p%s all property/global %s peratomtype %s" % (name, name, testing.fmt(value))
+              for name, value in (("youngsModulus", E), ("poissonsRatio", NU))]
+    keywords = ("directDiffusion on " + keywords + " "
                 + testing.implicit_keywords(tol=1e-13, maxit=200, adaptive=False))
-    return (testing.header("f f f") + BOX + testing.neighbor_lines("1e-7")
-            + CAPPED.format(properties="\n".join(props), keywords=keywords,
-                              x2=testing.fmt(2 * R - H0), d=testing.fmt(2 * R),
-                              rho=testing.fmt(DENSITY), dt=testing.fmt(DT), steps=STEPS))
+    return (testing.header(boundary) + testing.neighbor_lines("1e-7")
+            + TWO_SPHERES.format(box=box, properties="\n".join(lines), keywords=keywords,
+                                 x2=testing.fmt(x2), y2=testing.fmt(y2), d=testing.fmt(2 * R),
+                                 rho=testing.fmt(DENSITY), variables=variables,
+                                 record=" ".join("${%s}" % v for v in record), dt=testing.fmt(dt),
+                                 steps=steps))
+
+
+def run_two_spheres(name, text):
+    directory = testing.workdir("implicit_" + name)
+    testing.run(text, directory, name, timeout=60)
+    data = np.atleast_2d(testing.read_table(directory + "/out.txt"))
+    return data[:, 0].astype(int), data[:, 1:]
+
+
+def capped_input():
+    box = ("region          box block -2e-6 4e-6 -2e-6 2e-6 -2e-6 2e-6 units box\n"
+           "create_box      1 box\n")
+    props = [("surfaceEnergy", GAMMA), ("tangentialViscosity", 0.01), ("maxOverlapFactor", CMAX),
+             ("diffusionParameter", DELTA)]
+    h = "variable h equal %s-sqrt((x[2]-x[1])^2+(y[2]-y[1])^2+(z[2]-z[1])^2)" % testing.fmt(2 * R)
+    return two_sphere_input("f f f", box, props, "capLaw elastic", 2 * R - H0, 0.0, h, ["h"], DT,
+                            STEPS)
 
 
 def capped_replay(consistent=True):
@@ -100,10 +115,8 @@ def capped_replay(consistent=True):
 
 
 def capped_spring(checks):
-    directory = testing.workdir("implicit_capped_spring")
-    testing.run(capped_input(), directory, "capped", timeout=60)
-    data = np.atleast_2d(testing.read_table(directory + "/h.txt"))
-    steps, h = data[:, 0].astype(int), data[:, 1]
+    steps, columns = run_two_spheres("capped_spring", capped_input())
+    h = columns[:, 0]
     e = h - XI_MAX
     ref, ratio = capped_replay()
     e0 = H0 - XI_MAX
@@ -124,41 +137,20 @@ CHAIN_H0 = 0.02 * R
 CHAIN_OFFSET = 1e-3 * CHAIN_H0
 CHAIN_DT = 1e-3
 CHAIN_STEPS = 8
-CHAIN = """{properties}
-pair_style gran model sintering tangential sintering {keywords}
-pair_coeff * *
-create_atoms 1 single 0 0 0 units box
-create_atoms 1 single {x2} {y2} 0 units box
-set atom * diameter {d} density {rho}
-variable u equal y[2]-y[1]
-variable gap equal x[2]-x[1]
-timestep {dt}
-fix out all print 1 "$(step) ${{u}} ${{gap}}" file u.txt screen no title "# step u gap"
-run {steps}
-"""
-
-
 def chain_input():
-    def pair(name, value):
-        return "fix p%s all property/global %s peratomtypepair 1 %s" % (name, name, testing.fmt(value))
-
     half = 2 * R - CHAIN_H0  # centre distance; the box holds two of them
     box = ("region          box block 0 %s -4e-6 4e-6 -4e-6 4e-6 units box\ncreate_box      1 box\n"
            % testing.fmt(2 * half))
-    props = [pair("surfaceEnergy", GAMMA), pair("tangentialViscosity", 0.01),
-             pair("maxOverlapFactor", 0.0), pair("diffusionParameter", DELTA)]
-    keywords = "directDiffusion on " + testing.implicit_keywords(tol=1e-13, maxit=200, adaptive=False)
-    return (testing.header("p p p") + box + testing.neighbor_lines("1e-7")
-            + CHAIN.format(properties="\n".join(props), keywords=keywords, x2=testing.fmt(half),
-                           y2=testing.fmt(CHAIN_OFFSET), d=testing.fmt(2 * R),
-                           rho=testing.fmt(DENSITY), dt=testing.fmt(CHAIN_DT), steps=CHAIN_STEPS))
+    props = [("surfaceEnergy", GAMMA), ("tangentialViscosity", 0.01), ("maxOverlapFactor", 0.0),
+             ("diffusionParameter", DELTA)]
+    variables = "variable u equal y[2]-y[1]\nvariable gap equal x[2]-x[1]"
+    return two_sphere_input("p p p", box, props, "", half, CHAIN_OFFSET, variables, ["u", "gap"],
+                            CHAIN_DT, CHAIN_STEPS)
 
 
 def loaded_chain(checks):
-    directory = testing.workdir("implicit_loaded_chain")
-    testing.run(chain_input(), directory, "chain", timeout=60)
-    data = np.atleast_2d(testing.read_table(directory + "/u.txt"))
-    steps, u, gap = data[:, 0].astype(int), data[:, 1], data[:, 2]
+    steps, columns = run_two_spheres("loaded_chain", chain_input())
+    u, gap = columns[:, 0], columns[:, 1]
     r_star = law.effective_radius(R, R)
     force = law.driving_force(r_star, GAMMA)
     eta_t = law.tangential_viscosity(4.0 * r_star * CHAIN_H0, r_star, 0.01, DELTA)
@@ -176,12 +168,8 @@ def loaded_chain(checks):
 
 
 def main():
-    cases = {"capped_spring": capped_spring, "loaded_chain": loaded_chain}
-    if len(sys.argv) != 2 or sys.argv[1] not in cases:
-        testing.fail_now(__doc__)
-    checks = testing.Checks("implicit, position-implicit forces: " + sys.argv[1])
-    cases[sys.argv[1]](checks)
-    checks.finish()
+    testing.run_named_case({"capped_spring": capped_spring, "loaded_chain": loaded_chain},
+                           "implicit, position-implicit forces", __doc__)
 
 
 if __name__ == "__main__":

@@ -30,7 +30,6 @@ usage: test_mass_conservation.py CASE
 """
 
 import math
-import sys
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -296,12 +295,8 @@ def case_wall(checks):
 
 
 def main():
-    cases = {"pair": case_pair, "packing": case_packing, "dense": case_dense, "wall": case_wall}
-    if len(sys.argv) != 2 or sys.argv[1] not in cases:
-        testing.fail_now(__doc__)
-    checks = testing.Checks("mass conservation: " + sys.argv[1])
-    cases[sys.argv[1]](checks)
-    checks.finish()
+    testing.run_named_case({"pair": case_pair, "packing": case_packing, "dense": case_dense,
+                            "wall": case_wall}, "mass conservation", __doc__)
 
 
 if __name__ == "__main__":
