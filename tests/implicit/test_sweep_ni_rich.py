@@ -4,8 +4,8 @@ elastic cap) to t = 3e-4 s. With the plugin's default of 1000 CG iterations
 per solve this run stopped at t = 1.6e-4 s ("conjugate gradient not
 converged ... relative residual 0.00297 > implicitTolerance 0.0001 after
 1000 iterations": the capped Ni necks' stiff elastic modes); the sweep's
-implicit settings now allow 5000 (python/sinter/sweep/implicit_integrator.py,
-docs/implicit.md). Checks: the run reaches its end time, and its density is
+implicit settings now allow 20000 at tolerance 1e-6
+(python/sinter/sweep/implicit_integrator.py, docs/implicit.md). Checks: the run reaches its end time, and its density is
 finite and about the green compact's (the Ni necks form in this time, the
 compact shrinks later)."""
 import os

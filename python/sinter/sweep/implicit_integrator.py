@@ -54,15 +54,21 @@ class ImplicitSettings:
     box_gain: float = 1.0            # kappa of the box controller
     rate_exponent: float = 2.0 / 3.0  # feed-forward c ~ t^-exponent
     start_factor: float = 0.02       # t0 = start_factor * (fastest neck doubling time)
-    overlap_change: float = 0.05     # implicitMaxOverlapChange (the accuracy knob)
-    overlap_floor: float = 0.05      # implicitOverlapFloor
-    tolerance: float = 1e-4          # implicitTolerance
+    # The step bounds and the CG tolerance: on the 3000-sphere 90 vol.% Ni
+    # compact 0.02 / 1e-6 ends 0.001 from the converged reference; 0.05 /
+    # 1e-4 (the earlier setting) 0.018 below it, 0.05 / 1e-6 0.012 above:
+    # a loose tolerance lowers the density, a loose bound raises it
+    # (docs/implicit.md, "The late stage, after the linearisation fix")
+    overlap_change: float = 0.02     # implicitMaxOverlapChange (the accuracy knob)
+    overlap_floor: float = 0.02      # implicitOverlapFloor
+    tolerance: float = 1e-6          # implicitTolerance
     min_step: float = 1e-4           # smallest step / t (fix_modify implicit minTimestep)
     # implicitMaxIterations: CG iterations per solve. The plugin's default 1000
-    # stopped 90 vol.% Ni at t = 1.6e-4 s (relative residual 0.003 with the
-    # capped Ni necks' stiff elastic modes); 5000 runs it to 2e5 s
-    # (docs/implicit.md, "A tight-bound implicit reference at 90 vol.% Ni")
-    max_iterations: int = 5000
+    # stopped 90 vol.% Ni at t = 1.6e-4 s (relative residual 0.003 at
+    # tolerance 1e-4, the capped Ni necks' stiff elastic modes); the runs at
+    # 1e-6 above were measured with a limit of 20000 (at 1e-8 5000 was too
+    # few at t = 1.2e-3 s)
+    max_iterations: int = 20000
     run_steps: int = 50              # steps per LIGGGHTS run (dumps, averages: nSeg)
     max_runs: int = 2000             # runs per segment at most
 
