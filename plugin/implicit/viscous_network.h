@@ -14,9 +14,13 @@
 // generalised force for velocities p, so A is symmetric positive definite
 // (M > 0, C positive semi-definite). eta_n may include dt times an elastic
 // stiffness (a neck beyond the end of sintering), which makes the elastic
-// force implicit in the position as well. With rotation A also holds the
-// neck's resistance to the relative rotation of the two spheres
-// (setNeckRotationResistance below), which is no force of the law.
+// force implicit in the position as well, and springT the turn of an
+// attractive normal force across n (geometricStiffness below); the
+// right-hand side takes both at v_k (subtractSpringTerms). springT resists
+// a rigid rotation of the pair (translation only), as the tangential dashpot
+// does without rotation. With rotation A also holds the neck's resistance
+// to the relative rotation of the two spheres (setNeckRotationResistance
+// below), which is no force of the law.
 //
 // Degrees of freedom per sphere: 3 (translation) or 6 (translation, then
 // rotation). The rotational unknown of sphere i is r_i omega_i, a velocity
@@ -214,9 +218,10 @@ class ViscousNetwork {
     }
   }
 
-  // y -= S p, S the springs' share of the operator (springN n n^T on the
-  // relative translation of each contact), for p the velocities v_k (nTotal
-  // blocks) and y the right-hand side (nOwned blocks). The spring force at
+  // y -= S p, S the springs' share of the operator (springN n n^T and
+  // springT (I - n n^T) on the relative translation of each contact), for p
+  // the velocities v_k (nTotal blocks) and y the right-hand side (nOwned
+  // blocks). The spring force at
   // the end of the step, F_k - k dt (v_{k+1}.n) n linearised, is
   // F_k - dt k (v_k.n) n - dt k (dv.n) n: the operator holds the last term,
   // this the middle one. Without it the linear step of a stiff spring
