@@ -16,7 +16,7 @@ import re
 import shutil
 
 from sinter import testing
-from sinter.sweep.sweep import SweepOptions, run_one
+from sinter.sweep.sweep import SweepOptions, composition_name, run_one
 
 PARTICLES = 300
 NI = 90.0
@@ -38,7 +38,7 @@ def run(base, eps, ranks):
                         quiet=True)
     summary = run_one(opts, NI, "fast")
     raised = 0
-    for log in glob.glob(os.path.join(out, "fast", "ni090", "log.liggghts*")):
+    for log in glob.glob(os.path.join(out, "fast", composition_name(NI), "log.liggghts*")):
         with open(log) as f:
             raised += sum(int(m.group(1)) for m in re.finditer(
                 r"stability guard raised the scaled masses of (\d+) particles", f.read()))

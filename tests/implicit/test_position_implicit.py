@@ -65,17 +65,17 @@ run {steps}
 """
 
 
-def two_sphere_input(boundary, box, properties, keywords, x2, y2, variables, record, dt, steps):
-    def pair(name, value):
-        return "fix p%s all property/global %s peratomtypepair 1 %s" % (name, name, testing.fmt(value))
-
-    lines = [pair(name, value) for name, value in properties]
-    lines += ["fix p%s all property/global %s peratomtype %s" % (name, name, testing.fmt(value))
-              for name, value in (("youngsModulus", E), ("poissonsRatio", NU))]
-    keywords = ("directDiffusion on " + keywords + " "
-                + testing.implicit_keywords(tol=1e-13, maxit=200, adaptive=False))
+def two_sphere_input(boundary, box, cmax, keywords, x2, y2, variables, record, dt, steps):
+    """The input of TWO_SPHERES: one atom type, the direct route (GAMMA,
+    DELTA, eta_t 0.01, c_max cmax), E and NU for a capped neck."""
+    properties = testing.direct_property_lines([[GAMMA]], [[DELTA]], eta_t=0.01, cmax=cmax)
+    properties += "\n".join("fix p%s all property/global %s peratomtype %s"
+                             % (name, name, testing.fmt(value))
+                             for name, value in (("youngsModulus", E), ("poissonsRatio", NU)))
+    keywords = " ".join([testing.route_keywords("direct"), keywords,
+                         testing.implicit_keywords(tol=1e-13, maxit=200, adaptive=False)])
     return (testing.header(boundary) + testing.neighbor_lines("1e-7")
-            + TWO_SPHERES.format(box=box, properties="\n".join(lines), keywords=keywords,
+            + TWO_SPHERES.format(box=box, properties=properties, keywords=keywords,
                                  x2=testing.fmt(x2), y2=testing.fmt(y2), d=testing.fmt(2 * R),
                                  rho=testing.fmt(DENSITY), variables=variables,
                                  record=" ".join("${%s}" % v for v in record), dt=testing.fmt(dt),
@@ -92,10 +92,8 @@ def run_two_spheres(name, text):
 def capped_input():
     box = ("region          box block -2e-6 4e-6 -2e-6 2e-6 -2e-6 2e-6 units box\n"
            "create_box      1 box\n")
-    props = [("surfaceEnergy", GAMMA), ("tangentialViscosity", 0.01), ("maxOverlapFactor", CMAX),
-             ("diffusionParameter", DELTA)]
     h = "variable h equal %s-sqrt((x[2]-x[1])^2+(y[2]-y[1])^2+(z[2]-z[1])^2)" % testing.fmt(2 * R)
-    return two_sphere_input("f f f", box, props, "capLaw elastic", 2 * R - H0, 0.0, h, ["h"], DT,
+    return two_sphere_input("f f f", box, CMAX, "capLaw elastic", 2 * R - H0, 0.0, h, ["h"], DT,
                             STEPS)
 
 
@@ -141,10 +139,8 @@ def chain_input():
     half = 2 * R - CHAIN_H0  # centre distance; the box holds two of them
     box = ("region          box block 0 %s -4e-6 4e-6 -4e-6 4e-6 units box\ncreate_box      1 box\n"
            % testing.fmt(2 * half))
-    props = [("surfaceEnergy", GAMMA), ("tangentialViscosity", 0.01), ("maxOverlapFactor", 0.0),
-             ("diffusionParameter", DELTA)]
     variables = "variable u equal y[2]-y[1]\nvariable gap equal x[2]-x[1]"
-    return two_sphere_input("p p p", box, props, "", half, CHAIN_OFFSET, variables, ["u", "gap"],
+    return two_sphere_input("p p p", box, 0.0, "", half, CHAIN_OFFSET, variables, ["u", "gap"],
                             CHAIN_DT, CHAIN_STEPS)
 
 
